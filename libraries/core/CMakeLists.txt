@@ -1,5 +1,6 @@
 add_library(aquaCore
     atomicWrite.cpp
+    progress.cpp
     dictionary.cpp
     dictionaryIO.cpp
     dimensionSet.cpp
