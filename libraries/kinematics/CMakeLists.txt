@@ -16,6 +16,7 @@ add_library(aquaKinematics
     markerKinematics.cpp
     poseDerivatives.cpp
     readC3d.cpp
+    readKinematicsTables.cpp
     readMarkerFile.cpp
     readQualisysTsv.cpp
     readTrc.cpp
