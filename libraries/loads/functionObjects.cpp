@@ -1,5 +1,7 @@
 #include "functionObjects.hpp"
 
+#include "hydroLoads.hpp"
+
 #include <ostream>
 #include <sstream>
 
@@ -165,6 +167,43 @@ private:
     Table table_;
 };
 
+//- hydroLoads.hpp at every step: one table per patch (and the body), created at the first step,
+//  when the mesh is known.
+class HydroLoadsObject : public FunctionObject
+{
+public:
+    HydroLoadsObject(const Dictionary& d, const fs::path& dir, const fs::path& caseDir)
+    :
+        settings_(readHydroLoadsSettings(d, caseDir)),
+        dir_(dir)
+    {}
+    void execute(double t, const VolVectorField& U, const VolScalarField& p) override
+    {
+        if (patches_.empty()) patches_ = hydroLoadsPatches(settings_, U.mesh());
+        const std::vector<HydroLoads> loads = computeHydroLoads(U, p, patches_, settings_, t);
+        if (tables_.empty())
+        {
+            for (const HydroLoads& l : loads)
+            {
+                tables_.push_back(std::make_unique<Table>(dir_ / (l.name + ".dat"),
+                                  hydroLoadsHeader(l, settings_, "pisoFoamLike function object")));
+            }
+        }
+        for (std::size_t i = 0; i < loads.size(); ++i)
+        {
+            std::string row = hydroLoadsRow(t, loads[i], settings_);
+            row.pop_back();
+            tables_[i]->line(row);
+        }
+    }
+
+private:
+    HydroLoadsSettings settings_;
+    fs::path dir_;
+    std::vector<std::string> patches_;
+    std::vector<std::unique_ptr<Table>> tables_;
+};
+
 //- Runs the wrapped object every executeInterval steps (executeControl timeStep).
 class Every : public FunctionObject
 {
@@ -204,10 +243,11 @@ FunctionObjectList::FunctionObjectList
         if (type == "forces") f = std::make_unique<Forces>(d, dir, nu);
         else if (type == "forceCoeffs") f = std::make_unique<ForceCoeffs>(d, dir, nu);
         else if (type == "patchProbes") f = std::make_unique<PatchProbes>(d, dir);
+        else if (type == "hydroLoads") f = std::make_unique<HydroLoadsObject>(d, dir, caseDir);
         else
         {
             log << "Function object " << e.keyword() << " of type " << type
-                << " is ignored (supported: forces forceCoeffs patchProbes)\n";
+                << " is ignored (supported: forces forceCoeffs patchProbes hydroLoads)\n";
             continue;
         }
         d.getChoiceOrDefault("executeControl", {"timeStep"}, "timeStep");

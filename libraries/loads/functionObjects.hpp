@@ -8,10 +8,12 @@
 //                    liftDir (0 1 0); dragDir (1 0 0); pitchAxis (0 0 1);
 //                    magUInf 0.2; lRef 0.1; Aref 0.001; }
 //         probes1  { type patchProbes; patch cylinder; fields (p); probeLocations ((0.15 0.2 0)); }
+//         hydroLoads { type hydroLoads; patches (upperArm forearm hand); }   (hydroLoads.hpp)
 //     }
 //
 // Each writes a tab-separated table under postProcessing/<name>/<startTime>/ at every time
-// step (forces: force.dat and moment.dat; forceCoeffs: coefficient.dat; patchProbes: p),
+// step (forces: force.dat and moment.dat; forceCoeffs: coefficient.dat; patchProbes: p;
+// hydroLoads: <patch>.dat and body.dat),
 // with '#' header lines naming the columns. Other types are reported as ignored.
 #pragma once
 

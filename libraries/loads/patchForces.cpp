@@ -7,6 +7,38 @@
 namespace aqua
 {
 
+void patchFaceForces
+(
+    const VolVectorField& U,
+    const VolScalarField& p,
+    const GradField<Vector>& gradU,
+    const FvPatch& pt,
+    const ForceSettings& s,
+    std::vector<Vector>& fP,
+    std::vector<Vector>& fV
+)
+{
+    const FvMesh& m = U.mesh();
+    const label nInt = m.nInternalFaces();
+    const auto pb = p.patchValues(pt);
+    fP.resize(std::size_t(pt.size));
+    fV.resize(std::size_t(pt.size));
+    for (label i = 0; i < pt.size; ++i)
+    {
+        const std::size_t f = std::size_t(pt.start + i);
+        const Vector& Sf = m.Sf()[f];
+        const Tensor& g = gradU.boundary[f - std::size_t(nInt)];
+        Tensor twoSymm = g + transpose(g);
+        const double third = trace(twoSymm) / 3.0;
+        twoSymm.xx -= third;
+        twoSymm.yy -= third;
+        twoSymm.zz -= third;
+        const Tensor devRhoReff = (-s.rho * s.nu) * twoSymm;
+        fP[std::size_t(i)] = s.rho * (pb[std::size_t(i)] - s.pRef) * Sf;
+        fV[std::size_t(i)] = dot(Sf, devRhoReff);
+    }
+}
+
 ForceAndMoment patchForces
 (
     const VolVectorField& U,
@@ -17,30 +49,19 @@ ForceAndMoment patchForces
 {
     const FvMesh& m = U.mesh();
     const auto gradU = fvc::grad(U);
-    const label nInt = m.nInternalFaces();
     ForceAndMoment fm;
+    std::vector<Vector> fP, fV;
     for (const auto& name : patches)
     {
         const FvPatch& pt = m.patch(name);
-        const auto pb = p.patchValues(pt);
+        patchFaceForces(U, p, gradU, pt, s, fP, fV);
         for (label i = 0; i < pt.size; ++i)
         {
-            const std::size_t f = std::size_t(pt.start + i);
-            const Vector& Sf = m.Sf()[f];
-            const Tensor& g = gradU.boundary[f - std::size_t(nInt)];
-            Tensor twoSymm = g + transpose(g);
-            const double third = trace(twoSymm) / 3.0;
-            twoSymm.xx -= third;
-            twoSymm.yy -= third;
-            twoSymm.zz -= third;
-            const Tensor devRhoReff = (-s.rho * s.nu) * twoSymm;
-            const Vector fP = s.rho * (pb[std::size_t(i)] - s.pRef) * Sf;
-            const Vector fV = dot(Sf, devRhoReff);
-            const Vector arm = m.Cf()[f] - s.CofR;
-            fm.pressureForce += fP;
-            fm.viscousForce += fV;
-            fm.pressureMoment += cross(arm, fP);
-            fm.viscousMoment += cross(arm, fV);
+            const Vector arm = m.Cf()[std::size_t(pt.start + i)] - s.CofR;
+            fm.pressureForce += fP[std::size_t(i)];
+            fm.viscousForce += fV[std::size_t(i)];
+            fm.pressureMoment += cross(arm, fP[std::size_t(i)]);
+            fm.viscousMoment += cross(arm, fV[std::size_t(i)]);
         }
     }
     return fm;

@@ -8,6 +8,7 @@
 // summed over the faces of the patches, with S_f pointing out of the fluid (into the body).
 #pragma once
 
+#include "fvOperators.hpp"
 #include "volField.hpp"
 
 #include <string>
@@ -42,6 +43,19 @@ ForceAndMoment patchForces
     const VolScalarField& p,
     const std::vector<std::string>& patches,
     const ForceSettings& settings
+);
+
+//- The pressure force fP and viscous force fV (N) on each face of `patch` (size patch.size),
+//  as above; gradU = fvc::grad(U), computed once for all patches.
+void patchFaceForces
+(
+    const VolVectorField& U,
+    const VolScalarField& p,
+    const GradField<Vector>& gradU,
+    const FvPatch& patch,
+    const ForceSettings& settings,
+    std::vector<Vector>& fP,
+    std::vector<Vector>& fV
 );
 
 //- The value of p on the face of `patch` nearest to `point` (as OpenFOAM's patchProbes).
