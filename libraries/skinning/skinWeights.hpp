@@ -7,6 +7,7 @@
 //     FoamFile { version 2.0; format ascii; class dictionary; location "constant"; object skinWeights; }
 //     influences  (world thorax upperArm forearm hand);     // column order; world first
 //     nPoints     123456;                                   // = points of constant/polyMesh
+//     bodyPatches (thorax upperArm forearm hand);           // the patches of the body points
 //     bodyPoints  N (i0 i1 ...);        // labels of the points on the body patches (increasing)
 //     weights     M (w00 w01 w02 w03 w04  w10 ...);         // M = nPoints * nInfluences,
 //                                                           // point i's weights at i*nInf + j
@@ -31,6 +32,7 @@ struct SkinWeights
     std::vector<std::string> influences;    // "world" first, then segment names
     std::vector<double> w;                  // nPoints x nInfluences, row-major, dimensionless
     std::vector<char> body;                 // per point: 1 on the body patches
+    std::vector<std::string> bodyPatches;   // the patches of the body
 
     std::size_t nInfluences() const { return influences.size(); }
     std::size_t nPoints() const { return body.size(); }

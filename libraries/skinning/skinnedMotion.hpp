@@ -28,6 +28,7 @@
 
 #include "blend.hpp"
 #include "dualQuaternion.hpp"
+#include "motionFiles.hpp"
 #include "skinWeights.hpp"
 #include "vector.hpp"
 
@@ -45,6 +46,9 @@ public:
     //- Read <caseDir>/constant/motion/{motionProperties,transforms.dat},
     //  <caseDir>/constant/skinWeights and the rest points <caseDir>/constant/polyMesh/points.
     static SkinnedMotion read(const std::filesystem::path& caseDir);
+
+    //- From the frames of constant/motion/ and the weights, for the rest points (m).
+    SkinnedMotion(std::vector<Vector> restPoints, SkinWeights weights, const MotionFrames& frames);
 
     //- From parts in memory (tests, animateBoundary): the rest points (m, one per mesh
     //  point), their weights, the frame times (s, strictly increasing, at least one) and
@@ -85,7 +89,7 @@ private:
     SkinWeights weights_;
     std::vector<double> times_;
     std::vector<std::vector<DualQuaternion>> frames_;       // [frame][influence]
-    std::vector<std::vector<DualQuaternion>> steps_;        // [frame][influence]: log(T_k^-1 T_k+1) as a screw
+    std::vector<std::vector<Twist>> steps_;                 // [frame][influence]: log(T_k^-1 T_k+1)
     BlendMethod skinBlending_;
     BlendMethod volumeBlending_;
 };

@@ -1,0 +1,151 @@
+// SkinnedMotion: the files round trip, frames are reproduced exactly, ScLERP between frames is
+// exact for a constant-rate rotation, and the chain composition of animateBoundary's transforms
+// equals the analytic pose.
+#include "animateBoundary.hpp"
+#include "skinnedMotion.hpp"
+#include "testHelpers.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+namespace aqua
+{
+namespace
+{
+
+constexpr double pi = std::numbers::pi;
+
+Skeleton straightArm()
+{
+    Skeleton s;
+    s.thoraxOrigin = {0, 1.45, 0};
+    s.shoulder = {0, 1.40, 0.18};
+    s.elbow = {0, 1.10, 0.18};
+    s.wrist = {0, 0.85, 0.18};
+    s.handEnd = {0, 0.66, 0.18};
+    return s;
+}
+
+// Elevation of the whole arm about the shoulder by a(t) = 0.8 t about z, and elbow flexion by
+// b(t) = 1.2 t about the forearm's z through the elbow, as poses M_s = D_s M_s,rest.
+SegmentKinematics chainMotion(const Skeleton& sk, int nFrames, double dt)
+{
+    const std::array<Pose, nSegments> rest = restPoses(sk);
+    SegmentKinematics K;
+    K.time.resize(static_cast<std::size_t>(nFrames));
+    for (SegmentMotion& m : K.segments) m.resize(K.time.size());
+    for (int k = 0; k < nFrames; ++k)
+    {
+        const double t = k * dt;
+        K.time[static_cast<std::size_t>(k)] = t;
+        const Matrix3d A = axisAngle(Vector3d::UnitZ(), 0.8 * t), B = axisAngle(Vector3d::UnitZ(), 1.2 * t);
+        const Pose D1 = makePose(A, sk.shoulder - A * sk.shoulder);
+        const Pose D2 = D1 * makePose(B, sk.elbow - B * sk.elbow);
+        K.segments[0].M[static_cast<std::size_t>(k)] = rest[0];
+        K.segments[1].M[static_cast<std::size_t>(k)] = D1 * rest[1];
+        K.segments[2].M[static_cast<std::size_t>(k)] = D2 * rest[2];
+        K.segments[3].M[static_cast<std::size_t>(k)] = D2 * rest[3];
+    }
+    return K;
+}
+
+TEST(SkinnedMotion, ChainCompositionEqualsTheAnalyticPose)
+{
+    const Skeleton sk = straightArm();
+    const MotionFrames F = motionFrames(chainMotion(sk, 11, 0.1), sk);
+    // One point rigid on each segment.
+    const Vector3d S = sk.shoulder, E = sk.elbow;
+    const std::vector<Vector> rest{{0.05, 1.5, 0.0}, {0.03, 1.25, 0.2}, {0.02, 0.95, 0.17}, {0.01, 0.7, 0.19}};
+    SkinWeights W;
+    W.influences = F.influences;
+    W.body = {1, 1, 1, 1};
+    W.w.assign(4 * 5, 0.0);
+    for (std::size_t i = 0; i < 4; ++i) W.w[5 * i + 1 + i] = 1;
+    const SkinnedMotion motion(rest, W, F);
+    std::vector<Vector> p(4);
+    // At the frames exactly; between them ScLERP of the composite is second-order close.
+    for (const double t : {0.0, 0.3, 0.55, 1.0})
+    {
+        const double tol = t == 0.55 ? 1e-3 : 1e-12;
+        motion.placePoints(t, p);
+        const Matrix3d A = axisAngle(Vector3d::UnitZ(), 0.8 * t), AB = A * axisAngle(Vector3d::UnitZ(), 1.2 * t);
+        for (std::size_t i = 0; i < 4; ++i)
+        {
+            const Vector3d x(rest[i].x, rest[i].y, rest[i].z);
+            Vector3d expected = x;
+            if (i == 1) expected = S + A * (x - S);
+            if (i >= 2) expected = S + A * (E - S) + AB * (x - E);
+            EXPECT_LT((Vector3d(p[i].x, p[i].y, p[i].z) - expected).norm(), tol) << "segment " << i << " t " << t;
+        }
+    }
+}
+
+TEST(SkinnedMotion, FilesRoundTripAndFramesAreExact)
+{
+    test::TempDir dir;
+    const Skeleton sk = straightArm();
+    MotionFrames F = motionFrames(chainMotion(sk, 6, 0.2), sk);
+    F.source = "test";
+    writeMotionFrames(dir / "motion", F);
+    const MotionFrames R = readMotionFrames(dir / "motion");
+    ASSERT_EQ(R.times.size(), F.times.size());
+    for (std::size_t k = 0; k < F.times.size(); ++k)
+    {
+        EXPECT_DOUBLE_EQ(R.times[k], F.times[k]);
+        for (std::size_t j = 0; j < F.influences.size(); ++j)
+        {
+            EXPECT_LT((toPose(R.T[k][j]) - toPose(F.T[k][j])).norm(), 1e-14);
+        }
+    }
+    EXPECT_EQ(R.skinBlending, BlendMethod::dualQuaternion);
+    EXPECT_EQ(R.volumeBlending, BlendMethod::screw);
+
+    SkinWeights W;
+    W.influences = F.influences;
+    W.body = {0, 0};
+    W.w = {0.5, 0, 0.5, 0, 0, 0, 0, 0.3, 0.7, 0};
+    const std::vector<Vector> rest{{0.2, 1.2, 0.2}, {0.1, 1.0, 0.3}};
+    const SkinnedMotion motion(rest, W, R);
+    EXPECT_DOUBLE_EQ(motion.startTime(), 0);
+    EXPECT_DOUBLE_EQ(motion.endTime(), 1.0);
+    std::vector<Vector> a(2), b(2);
+    for (std::size_t k = 0; k < motion.nFrames(); ++k)
+    {
+        motion.placePoints(motion.frameTimes()[k], a);
+        motion.placePointsAtFrame(k, b);
+        for (std::size_t i = 0; i < 2; ++i) EXPECT_LT(mag(a[i] - b[i]), 1e-13);
+    }
+    // Between frames the upper arm turns at the constant rate 0.8 rad/s about the shoulder.
+    const DualQuaternion T = motion.transform(2, 0.33);
+    const Matrix3d A = axisAngle(Vector3d::UnitZ(), 0.8 * 0.33);
+    EXPECT_LT((toPose(T) - makePose(A, sk.shoulder - A * sk.shoulder)).norm(), 1e-13);
+    // Outside the frames the ends are held.
+    motion.placePoints(-1, a);
+    motion.placePointsAtFrame(0, b);
+    EXPECT_LT(mag(a[0] - b[0]), 1e-15);
+}
+
+TEST(SkinnedMotion, ReadErrorsNameTheFile)
+{
+    test::TempDir dir;
+    const Skeleton sk = straightArm();
+    writeMotionFrames(dir / "motion", motionFrames(chainMotion(sk, 3, 0.1), sk));
+    {
+        std::ofstream os(dir / "motion/motionProperties", std::ios::app);
+        os << "skinBlending dqsx;\n";
+    }
+    try
+    {
+        readMotionFrames(dir / "motion");
+        FAIL();
+    }
+    catch (const FatalIOError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("dqsx"), std::string::npos);
+        EXPECT_EQ(e.validChoices(), blendMethodNames());
+    }
+}
+
+} // namespace
+} // namespace aqua
