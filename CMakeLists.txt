@@ -13,12 +13,21 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(AQUA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AQUA_BUILD_TESTS "Build the test suite" ON)
+option(AQUA_FUZZ "Also build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion
-                    -Wno-restrict)  # GCC 12 false positives in <string>
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)  # GCC 12 false positives in <string>
+endif()
 if(AQUA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(AQUA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "AQUA_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)   # coverage instrumentation for the libraries
 endif()
 
 # Executables go to <source>/bin unless the build says otherwise (a sanitizer build keeps its own).

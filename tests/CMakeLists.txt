@@ -37,6 +37,7 @@ aqua_test_suite(finiteVolumeTests
   finiteVolume/boundaryConditions.cpp
   finiteVolume/ghiaCavity.cpp
   finiteVolume/convergence.cpp
+  finiteVolume/schemes.cpp
 )
 find_package(Eigen3 REQUIRED NO_MODULE)
 target_link_libraries(finiteVolumeTests PRIVATE Eigen3::Eigen)
@@ -84,6 +85,7 @@ aqua_test_suite(kinematicsTests
   kinematics/poseDerivatives.cpp
   kinematics/processKinematics.cpp
   kinematics/readC3d.cpp
+  kinematics/readKinematicsTables.cpp
   kinematics/readQualisysTsv.cpp
   kinematics/readTrc.cpp
   kinematics/scaptionMotion.cpp
@@ -94,3 +96,7 @@ aqua_test_suite(kinematicsTests
   kinematics/writeTrc.cpp
 )
 add_dependencies(kinematicsTests processKinematics)
+
+# Fuzz targets: replayed on their corpus plus mutations in the test suite; libFuzzer builds
+# with -DAQUA_FUZZ=ON (tests/fuzz/run).
+add_subdirectory(fuzz)

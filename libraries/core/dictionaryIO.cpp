@@ -21,6 +21,12 @@ namespace fs = std::filesystem;
 
 std::string readFileContents(const fs::path& file)
 {
+    std::error_code ec;
+    if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
+    {
+        // A folder or a device (#include "." or "/dev/zero") would never end or not read at all.
+        throw FatalIOError("Cannot read " + file.string() + ": it is not a regular file", {file.string(), 0, 0});
+    }
     std::ifstream is(file, std::ios::binary | std::ios::ate);
     if (!is)
     {

@@ -36,7 +36,7 @@ std::vector<double> gradedCoordinates(double a, double b, label n, double gradin
 
 PolyMesh makeBoxMesh(const BoxMeshSpec& spec)
 {
-    const auto [nx, ny, nz] = spec.nCells;
+    const label nx = spec.nCells[0], ny = spec.nCells[1], nz = spec.nCells[2];  // (clang 14 cannot capture structured bindings)
     if (nx < 1 || ny < 1 || nz < 1)
     {
         throw FatalError("A box mesh needs at least one cell in each direction");

@@ -129,7 +129,7 @@ PolyMesh polyMeshFromTets
 
 PolyMesh splitHexesIntoTets(const PolyMesh& hexMesh, const BoxMeshSpec& spec)
 {
-    const auto [nx, ny, nz] = spec.nCells;
+    const label nx = spec.nCells[0], ny = spec.nCells[1], nz = spec.nCells[2];  // (clang 14 cannot capture structured bindings)
     const label px = nx + 1, py = ny + 1;
     auto pt = [&](label i, label j, label k) { return i + px * (j + py * k); };
     static constexpr int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
