@@ -1,0 +1,136 @@
+// End-to-end tests of the inverseDynamics application on the synthetic scaption case
+// (armCase.hpp): the shoulder force of every scenario and frame satisfies Newton's law for the
+// whole arm (sum of m a_C = joint force + weights + buoyancy + water forces) to round-off, the
+// normalised columns are 100 F / BW, the .sto copies hold every frame, and bad input ends with
+// status 1 naming the file and keyword.
+#include "armCase.hpp"
+#include "armInverseDynamics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+using namespace aqua;
+using namespace aqua::test;
+namespace fs = std::filesystem;
+
+namespace
+{
+
+const std::string app = std::string(AQUA_BIN_DIR) + "/inverseDynamics";
+
+} // namespace
+
+TEST(inverseDynamicsApp, shoulderForceIsNewtonsLawForTheWholeArm)
+{
+    TempDir dir;
+    const fs::path c = dir / "case";
+    makeArmCase(c);
+    const CommandResult r = run(app + " -case " + c.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+
+    std::ostringstream log;
+    const ArmSettings settings = readArmSettings(c);
+    const ChainModel model = armChainModel(settings, c, log);
+    const SegmentKinematics K = readKinematicsTables(c / "constant/kinematics");
+    const Segment segs[3] = {Segment::hand, Segment::forearm, Segment::upperArm};
+    const std::pair<std::string, Eigen::Vector3d> scenarios[] = {
+        {"waterSupine", Eigen::Vector3d(-9.81, 0, 0)}, {"waterSitting", Eigen::Vector3d(0, -9.81, 0)},
+        {"land", Eigen::Vector3d(0, -9.81, 0)}};
+    for (const auto& [name, g] : scenarios)
+    {
+        const bool water = name != "land";
+        const NamedTable t = readNamedTable(c / "postProcessing/inverseDynamics" / name / "shoulder.dat");
+        ASSERT_EQ(t.rows.size(), K.nFrames()) << name;
+        double worst = 0;
+        for (std::size_t i = 0; i < K.nFrames(); ++i)
+        {
+            Eigen::Vector3d expected = Eigen::Vector3d::Zero();
+            for (int k = 0; k < 3; ++k)
+            {
+                const ChainSegment& s = model.segment(k);
+                const SegmentMotion& m = K[segs[k]];
+                const Eigen::Vector4d cS(s.inertia.centreOfMass[0], s.inertia.centreOfMass[1], s.inertia.centreOfMass[2], 1);
+                const Eigen::Vector3d aC = (m.H(i) * (m.M[i] * cS)).head<3>();
+                expected += s.inertia.mass * (aC - g);
+                if (water) expected += 1000 * s.volume * g - syntheticForce(k, K.time[i]);
+            }
+            const Eigen::Vector3d F(t.rows[i][t.col("ics.force.x [N]")], t.rows[i][t.col("ics.force.y [N]")],
+                                    t.rows[i][t.col("ics.force.z [N]")]);
+            worst = std::max(worst, (F - expected).norm() / expected.norm());
+            EXPECT_NEAR(t.rows[i][t.col("ics.forceNormalised.y [%BW]")], 100 * F[1] / (70 * 9.81), 1e-9);
+        }
+        EXPECT_LT(worst, 1e-9) << name;
+        const std::string sto = readText(c / "postProcessing/inverseDynamics" / name / "shoulder.sto");
+        EXPECT_NE(sto.find("nRows=201"), std::string::npos);
+        EXPECT_NE(sto.find("shoulder_jcs_moment_x"), std::string::npos);
+    }
+    // supine and sitting differ by gravity alone; land has no water and no buoyancy
+    EXPECT_TRUE(fs::exists(c / "postProcessing/inverseDynamics/land/wrist.dat"));
+    EXPECT_TRUE(fs::exists(c / "postProcessing/inverseDynamics/waterSitting/elbow.sto"));
+}
+
+TEST(inverseDynamicsApp, userScenariosAndStillWater)
+{
+    TempDir dir;
+    const fs::path c = dir / "case";
+    makeArmCase(c, "bodyMass 60;\nfluidDensity 1025;\nfluidLoads none;\nscenarios { still { gravity (0 -9.81 0); fluid yes; } }\n");
+    const CommandResult r = run(app + " -case " + c.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_FALSE(fs::exists(c / "postProcessing/inverseDynamics/land"));
+    const NamedTable t = readNamedTable(c / "postProcessing/inverseDynamics/still/shoulder.dat");
+    // at rest the water only buoys: at t = 0 (elevation 10 deg, moving) check the vertical force
+    // against m a_C - m g + rho V g summed (no water wrench)
+    std::ostringstream log;
+    const ArmSettings settings = readArmSettings(c);
+    const ChainModel model = armChainModel(settings, c, log);
+    const SegmentKinematics K = readKinematicsTables(c / "constant/kinematics");
+    const Segment segs[3] = {Segment::hand, Segment::forearm, Segment::upperArm};
+    const Eigen::Vector3d g(0, -9.81, 0);
+    Eigen::Vector3d expected = Eigen::Vector3d::Zero();
+    const std::size_t i = 10;
+    for (int k = 0; k < 3; ++k)
+    {
+        const ChainSegment& s = model.segment(k);
+        const SegmentMotion& m = K[segs[k]];
+        const Eigen::Vector4d cS(s.inertia.centreOfMass[0], s.inertia.centreOfMass[1], s.inertia.centreOfMass[2], 1);
+        expected += s.inertia.mass * ((m.H(i) * (m.M[i] * cS)).head<3>() - g) + 1025 * s.volume * g;
+    }
+    EXPECT_NEAR(t.rows[i][t.col("ics.force.y [N]")], expected[1], 1e-9 * expected.norm());
+}
+
+TEST(inverseDynamicsApp, badInput)
+{
+    TempDir dir;
+    const fs::path c = dir / "case";
+    makeArmCase(c, "fluidDensity 1000;\n");
+    CommandResult r = run(app + " -case " + c.string());
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.output.find("bodyMass"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("inverseDynamicsDict"), std::string::npos) << r.output;
+
+    writeText(c / "system/inverseDynamicsDict", foamHeader("inverseDynamicsDict") + "bodyMass 70;\nfluidLoads cfd;\n");
+    r = run(app + " -case " + c.string());
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.output.find("(hydroLoads none)"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("at line 3"), std::string::npos) << r.output;
+
+    writeText(c / "system/inverseDynamicsDict", foamHeader("inverseDynamicsDict") +
+              "bodyMass 70;\nscenarios { odd { gravity (0 0 0); fluid no; } }\n");
+    r = run(app + " -case " + c.string());
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.output.find("gravity must not be zero"), std::string::npos) << r.output;
+
+    writeText(c / "system/inverseDynamicsDict", foamHeader("inverseDynamicsDict") + "bodyMass 70;\n");
+    fs::remove(c / "constant/segmentVolumes");
+    r = run(app + " -case " + c.string());
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.output.find("segmentVolumes"), std::string::npos) << r.output;
+
+    makeArmCase(c);
+    fs::remove(c / "postProcessing/hydroLoads/0/forearm.dat");
+    r = run(app + " -case " + c.string());
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.output.find("forearm.dat"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(c / "postProcessing/inverseDynamics"));     // nothing half-written
+}
