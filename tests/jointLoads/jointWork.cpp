@@ -145,3 +145,32 @@ TEST(jointWorkApp, badInput)
     EXPECT_NE(r.output.find("landmarks.dat"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(c / "postProcessing/jointWork"));
 }
+
+TEST(jointWorkApp, cyclesFromAMarkerSignal)
+{
+    // M3.y = -cos(pi t): upward crossings of its mean near t = 0.5 and 2.5 s give one cycle
+    TempDir dir;
+    const fs::path c = dir / "case";
+    makeArmCase(c);
+    std::ostringstream os;
+    os.precision(17);
+    os << "# landmarks\n# time [s]\tM3.x [m]\tM3.y [m]\tM3.z [m]\n";
+    for (int i = 0; i <= 200; ++i)
+    {
+        const double t = i / 50.0;
+        os << t << "\t0.1\t" << -std::cos(std::numbers::pi * t) << "\t0.2\n";
+    }
+    writeText(c / "constant/kinematics/landmarks.dat", os.str());
+    writeText(c / "system/jointWorkDict", foamHeader("jointWorkDict") + "plots no;\ncycles { method marker; marker M3; }\n");
+    const CommandResult r = run(app + " -case " + c.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const NamedTable cy = readNamedTable(c / "postProcessing/jointWork/land/cycles.dat");
+    ASSERT_EQ(cy.rows.size(), 1u);
+    EXPECT_NEAR(cy.rows[0][cy.col("start [s]")], 0.5, 0.005);
+    EXPECT_NEAR(cy.rows[0][cy.col("end [s]")], 2.5, 0.005);
+
+    writeText(c / "system/jointWorkDict", foamHeader("jointWorkDict") + "cycles { method marker; marker M5; }\n");
+    const CommandResult bad = run(app + " -case " + c.string());
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_NE(bad.output.find("M3.y [m]"), std::string::npos) << bad.output;    // the valid choices
+}

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <regex>
 #include <sstream>
@@ -103,6 +104,49 @@ TEST(hydroLoads, centreOfPressureAndMoments)
     EXPECT_NEAR(mag(m), 0, 1e-15);
     HydroLoads zero;
     EXPECT_TRUE(std::isnan(zero.centreOfPressure().x));
+}
+
+TEST(hydroLoads, segmentFrameColumns)
+{
+    // frame: rotated 90 degrees about Z (X_s = Y, Y_s = -X), origin (1 2 3)
+    HydroLoads l;
+    l.name = "forearm";
+    l.pressureForce = Vector{3, 0, 0};
+    l.pressureMoment = Vector{0, 0, 1};
+    l.centroid = Vector{1, 2, 3};
+    l.hasFrame = true;
+    l.frame << 0, -1, 0, 1,
+               1, 0, 0, 2,
+               0, 0, 1, 3,
+               0, 0, 0, 1;
+    HydroLoadsSettings s;
+    const std::vector<std::string> cols = hydroLoadsColumns(l);
+    std::istringstream is(hydroLoadsRow(0.5, l, s));
+    std::vector<double> v;
+    double x;
+    while (is >> x) v.push_back(x);
+    ASSERT_EQ(v.size(), cols.size());
+    auto at = [&](const std::string& c)
+    {
+        const auto it = std::find(cols.begin(), cols.end(), c);
+        EXPECT_NE(it, cols.end()) << c;
+        return v[std::size_t(it - cols.begin())];
+    };
+    // moment about the origin o = (1 2 3): M - o x F = (0 0 1) - (0 9 -6) = (0 -9 7)
+    EXPECT_NEAR(at("momentOrigin.y [N m]"), -9, 1e-14);
+    EXPECT_NEAR(at("momentOrigin.z [N m]"), 7, 1e-14);
+    // in the segment's axes: F_s = R^T F = (0 -3 0), M_s = R^T (0 -9 7) = (-9 0 7)
+    EXPECT_NEAR(at("scs.force.y [N]"), -3, 1e-14);
+    EXPECT_NEAR(at("scs.force.x [N]"), 0, 1e-14);
+    EXPECT_NEAR(at("scs.momentOrigin.x [N m]"), -9, 1e-14);
+    EXPECT_NEAR(at("scs.momentOrigin.z [N m]"), 7, 1e-14);
+    // line of action: F x M / |F|^2 = (0 -1/3 0) + l (1 0 0); nearest the centroid: (1 -1/3 0)
+    EXPECT_NEAR(at("centreOfPressure.x [m]"), 1, 1e-14);
+    EXPECT_NEAR(at("centreOfPressure.y [m]"), -1.0 / 3, 1e-14);
+    // relative to o in the segment's axes: R^T ((1 -1/3 0) - (1 2 3)) = R^T (0 -7/3 -3) = (-7/3 0 -3)
+    EXPECT_NEAR(at("scs.centreOfPressure.x [m]"), -7.0 / 3, 1e-14);
+    EXPECT_NEAR(at("scs.centreOfPressure.z [m]"), -3, 1e-14);
+    EXPECT_NEAR(at("power [W]"), 0, 0);
 }
 
 TEST(hydroLoads, functionObjectUtilityAndOpenFOAM)
