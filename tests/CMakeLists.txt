@@ -19,6 +19,7 @@ endfunction()
 
 set(AQUA_TEST_LIBS aquaCore)
 aqua_test_suite(coreTests
+  core/atomicWrite.cpp
   core/dictionary.cpp
   core/argList.cpp
   core/time.cpp
@@ -96,6 +97,13 @@ aqua_test_suite(kinematicsTests
   kinematics/writeTrc.cpp
 )
 add_dependencies(kinematicsTests processKinematics)
+
+# Whole applications killed, starved of disk and of memory.
+set(AQUA_TEST_LIBS aquaMesh)
+aqua_test_suite(reliabilityTests
+  reliability/interruptedRuns.cpp
+)
+add_dependencies(reliabilityTests pisoFoamLike boxMesh)
 
 # Fuzz targets: replayed on their corpus plus mutations in the test suite; libFuzzer builds
 # with -DAQUA_FUZZ=ON (tests/fuzz/run).

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
@@ -181,6 +182,73 @@ void AtomicDirectory::commit()
     committed_ = true;
     syncDirectory(finalPath_.parent_path());
     if (!old.empty()) fs::remove_all(old, ec);
+}
+
+namespace
+{
+
+//- The parts of a temporary's name: ".<name>.<tag>-<pid>-<n>"; false if it is not one.
+bool parseTemporary(const std::string& file, std::string& name, std::string& tag, long& pid)
+{
+    if (file.size() < 2 || file[0] != '.') return false;
+    for (const char* t : {"tmp", "old"})
+    {
+        const std::string marker = std::string(".") + t + "-";
+        const auto at = file.rfind(marker);
+        if (at == std::string::npos || at < 2) continue;
+        const std::string rest = file.substr(at + marker.size());
+        const auto dash = rest.find('-');
+        if (dash == std::string::npos || dash == 0 || dash + 1 == rest.size()) continue;
+        const std::string pidText = rest.substr(0, dash), counter = rest.substr(dash + 1);
+        auto digits = [](const std::string& s)
+        {
+            return !s.empty() && s.size() < 12 && s.find_first_not_of("0123456789") == std::string::npos;
+        };
+        if (!digits(pidText) || !digits(counter)) continue;
+        name = file.substr(1, at - 1);
+        tag = t;
+        pid = std::stol(pidText);
+        return true;
+    }
+    return false;
+}
+
+bool processRuns(long pid)
+{
+    return pid == ::getpid() || ::kill(pid_t(pid), 0) == 0 || errno == EPERM;
+}
+
+} // namespace
+
+std::vector<std::string> recoverInterruptedWrites(const fs::path& dir)
+{
+    std::vector<std::string> actions;
+    std::error_code ec;
+    std::vector<fs::path> entries;
+    for (const auto& e : fs::directory_iterator(dir, ec)) entries.push_back(e.path());
+    for (const fs::path& p : entries)
+    {
+        std::string name, tag;
+        long pid = 0;
+        if (!parseTemporary(p.filename().string(), name, tag, pid) || processRuns(pid)) continue;
+        const fs::path finalPath = dir / name;
+        if (tag == "old" && !fs::exists(finalPath, ec))
+        {
+            if (std::rename(p.c_str(), finalPath.c_str()) == 0)
+            {
+                actions.push_back("restored " + finalPath.string() + " (a write of process " + std::to_string(pid)
+                                  + " was interrupted)");
+            }
+            continue;
+        }
+        fs::remove_all(p, ec);
+        if (!ec)
+        {
+            actions.push_back("removed " + p.string() + ", left by an interrupted write of process "
+                              + std::to_string(pid));
+        }
+    }
+    return actions;
 }
 
 } // namespace aqua

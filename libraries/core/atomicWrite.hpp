@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace aqua
 {
@@ -48,5 +50,12 @@ private:
     std::filesystem::path tmpPath_;
     bool committed_ = false;
 };
+
+//- Finish or undo the atomic writes of processes that were killed (SIGKILL, power loss) in
+//  folder `dir`: a temporary ".<name>.tmp-<pid>-<n>" of a process that no longer runs is
+//  removed; a folder moved aside, ".<name>.old-<pid>-<n>", is put back as <name> if <name> is
+//  missing (the process died between the two renames of AtomicDirectory::commit()), else
+//  removed. Temporaries of running processes are left alone. Returns one line per action.
+std::vector<std::string> recoverInterruptedWrites(const std::filesystem::path& dir);
 
 } // namespace aqua

@@ -1,5 +1,6 @@
 #include "time.hpp"
 
+#include "atomicWrite.hpp"
 #include "dictionaryIO.hpp"
 #include "error.hpp"
 
@@ -118,6 +119,9 @@ Time::Time(const fs::path& caseDir, std::ostream& log)
     cpuStart_(std::clock()),
     clockStart_(std::chrono::steady_clock::now())
 {
+    // A run killed while writing leaves hidden temporaries; finish or undo them first, so
+    // that the start time (latestTime) is chosen from complete folders only.
+    for (const std::string& action : recoverInterruptedWrites(caseDir_)) *log_ << "Recovery: " << action << '\n';
     readControlDict();
     readDict();
     setStartTime();

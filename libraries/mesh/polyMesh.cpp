@@ -638,8 +638,10 @@ void PolyMesh::write(const fs::path& polyMeshDir, const WriteOptions& opts) cons
         writeFoamFooter(os);
     });
 
-    for (const auto& [name, list] : {std::pair{"owner", &owner}, std::pair{"neighbour", &neighbour}})
+    for (const auto& entry : {std::pair{"owner", &owner}, std::pair{"neighbour", &neighbour}})
     {
+        const char* name = entry.first;
+        const std::vector<label>* list = entry.second;
         writeFileAtomically(out / name, [&](std::ostream& os)
         {
             writeFoamHeader(os, meshHeader("labelList", name, note), opts);

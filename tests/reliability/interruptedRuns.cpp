@@ -1,0 +1,193 @@
+// Reliability of whole applications: runs killed with SIGKILL at random moments restart with
+// `startFrom latestTime` and end with the fields of an uninterrupted run; a full disk and an
+// allocation that cannot be satisfied end in a clear message and a non-zero exit, never a
+// crash or a half-written result (issue "Reliability", house style rule 5).
+#include "fieldFile.hpp"
+#include "testHelpers.hpp"
+#include "timeName.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <iostream>
+#include <csignal>
+#include <fcntl.h>
+#include <random>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+using namespace aqua;
+using aqua::test::TempDir;
+namespace fs = std::filesystem;
+
+namespace
+{
+
+const fs::path icoFoamCase = fs::path(AQUA_TEST_DATA) / "finiteVolume/openfoamReference/cavity/icoFoam";
+const fs::path cavityMesh = fs::path(AQUA_TEST_DATA) / "mesh/openfoamReference/cavity/polyMesh";
+const std::string pisoFoamLike = std::string(AQUA_BIN_DIR) + "/pisoFoamLike";
+constexpr std::size_t nCells = 400;
+
+//- The icoFoam cavity, run to `endTime` with a write every step (binary, exact restarts).
+void makeCavity(const fs::path& dir, double endTime)
+{
+    fs::create_directories(dir);
+    for (const char* d : {"0", "constant", "system"}) fs::copy(icoFoamCase / d, dir / d, fs::copy_options::recursive);
+    fs::copy(cavityMesh, dir / "constant/polyMesh", fs::copy_options::recursive);
+    std::string cd = test::readText(dir / "system/controlDict");
+    auto set = [&](const std::string& key, const std::string& value)
+    {
+        const auto at = cd.find(key + " ");
+        ASSERT_NE(at, std::string::npos) << key;
+        const auto end = cd.find(';', at);
+        cd.replace(at, end - at, key + " " + value);
+    };
+    set("startFrom", "latestTime");
+    set("endTime", std::to_string(endTime));
+    set("writeInterval", "1");
+    test::writeText(dir / "system/controlDict", cd);
+}
+
+//- Every written time folder is complete: U, p and phi readable with the right sizes.
+void expectCompleteTimeFolders(const fs::path& dir, int attempt)
+{
+    for (const Instant& i : findTimes(dir))
+    {
+        if (i.name == "0") continue;
+        const fs::path t = dir / i.name;
+        try
+        {
+            EXPECT_EQ(FieldFile::read(t / "U").internalField<Vector>(nCells).size(), nCells);
+            EXPECT_EQ(FieldFile::read(t / "p").internalField<double>(nCells).size(), nCells);
+            EXPECT_TRUE(fs::exists(t / "phi")) << t;
+        }
+        catch (const Error& e)
+        {
+            ADD_FAILURE() << "kill " << attempt << ": half-written time folder " << t << ": " << e.what();
+        }
+    }
+}
+
+//- Start pisoFoamLike on `dir` (log appended to log.pisoFoamLike); returns its pid.
+pid_t startSolver(const fs::path& dir)
+{
+    const pid_t pid = ::fork();
+    if (pid == 0)
+    {
+        const int fd = ::open((dir / "log.pisoFoamLike").c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+        ::dup2(fd, 1);
+        ::dup2(fd, 2);
+        ::execl(pisoFoamLike.c_str(), "pisoFoamLike", "-case", dir.c_str(), static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    return pid;
+}
+
+double maxDifference(const fs::path& a, const fs::path& b)
+{
+    double d = 0;
+    const auto Ua = FieldFile::read(a / "U").internalField<Vector>(nCells);
+    const auto Ub = FieldFile::read(b / "U").internalField<Vector>(nCells);
+    const auto pa = FieldFile::read(a / "p").internalField<double>(nCells);
+    const auto pb = FieldFile::read(b / "p").internalField<double>(nCells);
+    for (std::size_t i = 0; i < nCells; ++i)
+    {
+        d = std::max({d, mag(Ua[i] - Ub[i]), std::abs(pa[i] - pb[i])});
+    }
+    return d;
+}
+
+} // namespace
+
+TEST(interruptedRun, killedTwentyTimesWhileWritingRestartsToTheSameAnswer)
+{
+    ASSERT_TRUE(fs::exists(pisoFoamLike)) << pisoFoamLike;
+    TempDir tmp;
+    const double endTime = 1.0;     // 200 steps of 0.005 s, each written
+
+    // The uninterrupted run, and how long it takes.
+    makeCavity(tmp / "reference", endTime);
+    const auto start = std::chrono::steady_clock::now();
+    const auto ref = test::run(pisoFoamLike + " -case " + (tmp / "reference").string());
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ASSERT_EQ(ref.exitCode, 0) << ref.output;
+
+    makeCavity(tmp / "killed", endTime);
+    std::mt19937 rng(20261214);
+    int killedMidRun = 0;
+    for (int attempt = 0; attempt < 20; ++attempt)
+    {
+        // Kill somewhere in what is left of the run.
+        const double latest = findTimes(tmp / "killed").back().value;
+        const double left = std::max(0.05, wall * (endTime - latest) / endTime);
+        const auto delay = std::chrono::duration<double>(std::uniform_real_distribution<double>(0, 0.9 * left)(rng));
+        const pid_t pid = startSolver(tmp / "killed");
+        ASSERT_GT(pid, 0);
+        std::this_thread::sleep_for(delay);
+        ::kill(pid, SIGKILL);
+        int status = 0;
+        ::waitpid(pid, &status, 0);
+        if (WIFSIGNALED(status)) ++killedMidRun;
+        expectCompleteTimeFolders(tmp / "killed", attempt);
+    }
+    EXPECT_GE(killedMidRun, 15) << "the kills should land while the solver runs";
+
+    // Restart to the end: each restart recovers what the killed writes left.
+    const auto rest = test::run(pisoFoamLike + " -case " + (tmp / "killed").string());
+    ASSERT_EQ(rest.exitCode, 0) << rest.output;
+    expectCompleteTimeFolders(tmp / "killed", 20);
+    for (const auto& e : fs::directory_iterator(tmp / "killed"))
+    {
+        EXPECT_NE(e.path().filename().string()[0], '.') << "temporary left after the last run: " << e.path();
+    }
+    // How many kills landed inside a write (what the restarts had to clean up).
+    const std::string log = test::readText(tmp / "killed/log.pisoFoamLike");
+    std::size_t recovered = 0;
+    for (auto at = log.find("Recovery:"); at != std::string::npos; at = log.find("Recovery:", at + 1)) ++recovered;
+    std::cout << killedMidRun << " of 20 kills landed during the run; the restarts recovered " << recovered
+              << " interrupted writes\n";
+    const std::string last = timeName(endTime);
+    EXPECT_LT(maxDifference(tmp / "reference" / last, tmp / "killed" / last), 1e-12);
+}
+
+TEST(resourceLimits, aFullDiskIsAClearErrorAndKeepsTheLastTimeFolder)
+{
+    TempDir tmp;
+    makeCavity(tmp / "case", 0.05);
+    // No file may grow beyond 8 KiB: the first field written hits the limit (EFBIG), as a
+    // full disk would (ENOSPC); SIGXFSZ is ignored so that write() reports it.
+    const auto r = test::run("bash -c 'trap \"\" XFSZ; ulimit -f 8; exec " + pisoFoamLike + " -case "
+                             + (tmp / "case").string() + "'");
+    EXPECT_NE(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("FATAL ERROR"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("Cannot write"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("File too large"), std::string::npos) << r.output;
+    // Nothing half-written: only 0/ is a time folder, and no temporary is left behind.
+    const auto folders = findTimes(tmp / "case");
+    ASSERT_EQ(folders.size(), 1u);
+    EXPECT_EQ(folders[0].name, "0");
+    for (const auto& e : fs::directory_iterator(tmp / "case"))
+    {
+        EXPECT_NE(e.path().filename().string()[0], '.') << "temporary left: " << e.path();
+    }
+    EXPECT_EQ(test::readText(tmp / "case/0/U"), test::readText(icoFoamCase / "0/U"));
+}
+
+#if !defined(__SANITIZE_ADDRESS__)
+TEST(resourceLimits, memoryThatCannotBeAllocatedIsAClearError)
+{
+    // (Not under AddressSanitizer, which reserves terabytes of address space itself.)
+    TempDir tmp;
+    test::writeMinimalSystem(tmp.path());
+    test::writeText(tmp / "system/boxMeshDict",
+        "FoamFile { version 2.0; format ascii; class dictionary; object boxMeshDict; }\n"
+        "min (0 0 0); max (1 1 1); cells (1000 1000 1000);\n"
+        "patches { walls { type wall; sides (xMin xMax yMin yMax zMin zMax); } }\n");
+    const auto r = test::run("bash -c 'ulimit -v 1000000; exec " + std::string(AQUA_BIN_DIR) + "/boxMesh -case "
+                             + tmp.path().string() + "'");
+    EXPECT_NE(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("Out of memory"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(tmp / "constant/polyMesh/points")) << "a partial mesh was written";
+}
+#endif
