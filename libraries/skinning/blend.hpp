@@ -50,6 +50,9 @@ struct BlendTransforms
     std::array<DualQuaternion, maxInfluences> q;            // unit dual quaternions
     std::array<std::array<double, 12>, maxInfluences> M;    // [R t] row by row
     std::array<Twist, maxInfluences> xi;                    // logTwist(q)
+    std::array<std::array<double, 6>, maxInfluences> xiFlat;  // (omega, v) of xi, flat
+    std::array<std::size_t, maxInfluences> moving;          // influences with a non-zero twist
+    std::size_t nMoving = 0;
     std::array<std::array<double, maxInfluences>, maxInfluences> sign;   // [pivot][j]: +-1
 
     void set(std::span<const DualQuaternion> transforms);
@@ -57,5 +60,18 @@ struct BlendTransforms
 
 //- The blended position (m) of the rest point x with weights w (w.size() == T.n).
 Vector blendPoint(BlendMethod method, const BlendTransforms& T, std::span<const double> w, const Vector& x);
+
+//- out[i] = blendPoint(method, T, row i of w, x[i]) for every i with select[i] == selected
+//  (w: #x by T.n, row-major); the other out[i] are left as they are.
+void blendPoints
+(
+    BlendMethod method,
+    const BlendTransforms& T,
+    std::span<const double> w,
+    std::span<const Vector> x,
+    std::span<const char> select,
+    char selected,
+    std::span<Vector> out
+);
 
 } // namespace aqua

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace aqua
 {
@@ -21,25 +22,6 @@ namespace
 {
 
 Quaternion scaled(const Quaternion& q, double s) { return {s * q.w, s * q.x, s * q.y, s * q.z}; }
-
-// Coefficients of Rodrigues' formulas: sin(a)/a, (1 - cos a)/a^2, (a - sin a)/a^3.
-void rodrigues(double a, double& A, double& B, double& C)
-{
-    if (a < 1e-4)
-    {
-        const double a2 = a * a;
-        A = 1 - a2 / 6;
-        B = 0.5 - a2 / 24;
-        C = 1.0 / 6 - a2 / 120;
-    }
-    else
-    {
-        const double s = std::sin(a), c = std::cos(a);
-        A = s / a;
-        B = (1 - c) / (a * a);
-        C = (a - s) / (a * a * a);
-    }
-}
 
 Vector toVector(const Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
@@ -162,7 +144,7 @@ Twist logTwist(const DualQuaternion& qIn)
 DualQuaternion expTwist(const Twist& xi)
 {
     double A, B, C;
-    rodrigues(xi.omega.norm(), A, B, C);
+    detail::rodrigues(xi.omega.norm(), A, B, C);
     const Vector3d t = xi.v + B * xi.omega.cross(xi.v) + C * xi.omega.cross(xi.omega.cross(xi.v));
     DualQuaternion q;
     // The quaternion straight from the rotation vector (exact at any angle), not from R.
@@ -175,11 +157,7 @@ DualQuaternion expTwist(const Twist& xi)
 
 Vector applyTwist(const Twist& xi, const Vector& x)
 {
-    const Vector w = toVector(xi.omega), v = toVector(xi.v);
-    double A, B, C;
-    rodrigues(mag(w), A, B, C);
-    const Vector wx = cross(w, x), wv = cross(w, v);
-    return x + A * wx + B * cross(w, wx) + v + B * wv + C * cross(w, wv);
+    return applyTwist(toVector(xi.omega), toVector(xi.v), x);
 }
 
 DualQuaternion sclerp(const DualQuaternion& a, const DualQuaternion& b, double u)

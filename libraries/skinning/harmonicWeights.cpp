@@ -4,7 +4,7 @@
 #include "error.hpp"
 #include "progress.hpp"
 
-#include <Eigen/CholmodSupport>
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
 
 #include <algorithm>
@@ -81,16 +81,27 @@ void harmonicWeights
     Eigen::SparseMatrix<double> A(nFree, nFree);
     A.setFromTriplets(t.begin(), t.end());
     t = {};
-    progress.report(0.15, "factorising " + std::to_string(nFree) + " free points");
-    Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>> chol;
-    chol.compute(A);
-    if (chol.info() != Eigen::Success)
+    progress.report(0.15, "preconditioning " + std::to_string(nFree) + " free points");
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
+                             Eigen::IncompleteCholesky<double>> cg;
+    cg.setTolerance(1e-11);
+    cg.setMaxIterations(static_cast<Eigen::Index>(std::max<std::size_t>(1000, n)));
+    cg.compute(A);
+    if (cg.info() != Eigen::Success) throw FatalError("harmonicWeights: the incomplete Cholesky factorisation failed");
+    Eigen::MatrixXd x(nFree, static_cast<Eigen::Index>(m));
+    for (std::size_t j = 0; j < m; ++j)
     {
-        throw FatalError("harmonicWeights: the volume Laplacian is singular: a region of the mesh touches no body "
-                         "point and no outer boundary point");
+        x.col(static_cast<Eigen::Index>(j)) = cg.solve(rhs.col(static_cast<Eigen::Index>(j)));
+        if (cg.info() != Eigen::Success)
+        {
+            throw FatalError("harmonicWeights: conjugate gradients did not converge (" + std::to_string(cg.iterations())
+                             + " iterations, residual " + std::to_string(cg.error()) + "): a region of the mesh touches "
+                             "no body point and no outer boundary point");
+        }
+        progress.report(0.2 + 0.8 * static_cast<double>(j + 1) / static_cast<double>(m),
+                        "influence " + std::to_string(j + 1) + " of " + std::to_string(m) + ": "
+                        + std::to_string(cg.iterations()) + " iterations");
     }
-    progress.report(0.8, "solving " + std::to_string(m) + " influences");
-    const Eigen::MatrixXd x = chol.solve(rhs);
     for (std::size_t i = 0; i < n; ++i)
     {
         if (freeIndex[i] < 0) continue;

@@ -9,7 +9,11 @@
 // every free weight lies between the fixed ones (0 <= w <= 1) and, the equation being linear,
 // the rows sum to one exactly as the fixed rows do (up to the solver's round-off, removed by
 // normaliseRows()). Edges come from the faces' consecutive points (for tetrahedra, all cell
-// edges). One CHOLMOD factorisation of the free-free block serves every influence.
+// edges). Solver: conjugate gradients preconditioned by one incomplete Cholesky factorisation
+// of the free-free block, shared by every influence (relative residual 1e-11). A sparse direct
+// factorisation (CHOLMOD) was measured first: the fill of a 3D Laplacian made it 18 s for 43k
+// points with the reference BLAS installed here, and it grows as n^2; the surface diffusion,
+// a 2D problem with little fill, keeps CHOLMOD.
 #pragma once
 
 #include "polyMesh.hpp"

@@ -95,11 +95,8 @@ void SkinnedMotion::place(const DualQuaternion* T, std::span<Vector> points) con
     AQUA_CHECK(points.size() == restPoints_.size(), "one output point per mesh point");
     BlendTransforms B;
     B.set({T, weights_.nInfluences()});
-    const std::size_t n = restPoints_.size();
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        points[i] = blendPoint(weights_.body[i] ? skinBlending_ : volumeBlending_, B, weights_[i], restPoints_[i]);
-    }
+    blendPoints(skinBlending_, B, weights_.w, restPoints_, weights_.body, 1, points);
+    blendPoints(volumeBlending_, B, weights_.w, restPoints_, weights_.body, 0, points);
 }
 
 } // namespace aqua
