@@ -5,10 +5,12 @@ add_library(aquaFiniteVolume
     fvMesh.cpp
     fvm.cpp
     fvSchemes.cpp
+    meshMotion.cpp
     pisoSolver.cpp
     volField.cpp
     lduMatrix.cpp
     linearSolver.cpp
+    sweptVolumes.cpp
     solvers/GAMG.cpp
     solvers/GAMGAgglomeration.cpp
     solvers/PBiCGStab.cpp

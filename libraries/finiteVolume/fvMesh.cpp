@@ -2,6 +2,7 @@
 
 #include "GAMGAgglomeration.hpp"
 #include "meshCheck.hpp"
+#include "sweptVolumes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -40,6 +41,46 @@ FvMesh::FvMesh(PolyMesh mesh)
     );
     V0_ = V_;
     V00_ = V_;
+    meshPhi_.assign(std::size_t(nFaces()), 0.0);
+    meshPhi0_ = meshPhi_;
+}
+
+label FvMesh::movePoints(std::span<const Vector> newPoints)
+{
+    AQUA_CHECK(newPoints.size() == mesh_.points.size(), "movePoints needs one position per mesh point");
+    std::vector<double> swept;
+    faceSweptVolumes(mesh_.faces, mesh_.points, newPoints, swept);
+    std::swap(meshPhi0_, meshPhi_);
+    meshPhi_.resize(swept.size());
+    const double rDeltaT = 1.0 / deltaT_;
+    for (std::size_t f = 0; f < swept.size(); ++f) meshPhi_[f] = swept[f] * rDeltaT;
+    for (const auto& p : patches_)
+    {
+        if (p.isEmpty()) std::fill(meshPhi_.begin() + p.start, meshPhi_.begin() + p.start + p.size, 0.0);
+    }
+    oldCf_ = Cf_;
+    std::swap(V00_, V0_);
+    V0_ = V_;
+    std::copy(newPoints.begin(), newPoints.end(), mesh_.points.begin());
+    makeGeometry();
+    moving_ = true;
+    for (std::size_t c = 0; c < V_.size(); ++c)
+    {
+        if (!(V_[c] > 0)) return label(c);
+    }
+    return -1;
+}
+
+void FvMesh::resetPoints(std::span<const Vector> points)
+{
+    AQUA_CHECK(points.size() == mesh_.points.size(), "resetPoints needs one position per mesh point");
+    std::copy(points.begin(), points.end(), mesh_.points.begin());
+    makeGeometry();
+    V0_ = V_;
+    V00_ = V_;
+    oldCf_ = Cf_;
+    std::fill(meshPhi_.begin(), meshPhi_.end(), 0.0);
+    std::fill(meshPhi0_.begin(), meshPhi0_.end(), 0.0);
 }
 
 FvMesh FvMesh::read(const std::filesystem::path& caseDir)

@@ -5,8 +5,10 @@
 // Surface quantities are stored for all faces in mesh face order (internal faces, then
 // each patch's faces). Faces of empty patches take part in nothing, as in OpenFOAM where an
 // empty fvPatch has no faces: operators skip them (FvPatch::isEmpty()).
-// Moving meshes (a later issue) will replace the points through movePoints(); the cell
-// volumes of the two previous steps (V0, V00) are kept for the time derivatives.
+// Moving meshes replace the points through movePoints() once per time step: the volume swept
+// by every face (sweptVolumes.hpp) gives the mesh flux phi() = swept/deltaT, and the cell
+// volumes of the two previous steps (V0, V00) are kept for the time derivatives, as
+// OpenFOAM's fvMesh::movePoints does. A static mesh never changes them (V0 = V00 = V).
 #pragma once
 
 #include "fvSchemes.hpp"
@@ -88,6 +90,24 @@ public:
     void setSchemes(FvSchemes schemes) { schemes_ = std::move(schemes); }
     const FvSchemes& schemes() const;
 
+    // Moving meshes
+    //- Has movePoints() been called (OpenFOAM's fvMesh::moving())?
+    bool moving() const { return moving_; }
+    //- Move the points to `newPoints` (m) over the current time step (setTimeStep first):
+    //  V00 = V0, V0 = V, the mesh flux of the previous step kept as phi0(), then the geometry
+    //  recomputed and phi() = swept volume / deltaT. Returns the first cell whose new volume
+    //  is not positive (an inverted cell), or -1.
+    label movePoints(std::span<const Vector> newPoints);
+    //- Place the points without motion (the start of a run): the geometry is recomputed and
+    //  V0 = V00 = V; the mesh flux is zero.
+    void resetPoints(std::span<const Vector> points);
+    //- Mesh flux, per face: the volume swept in this step over deltaT (m^3/s); zeros if static.
+    const std::vector<double>& phi() const { return meshPhi_; }
+    //- The previous step's mesh flux (m^3/s).
+    const std::vector<double>& phi0() const { return meshPhi0_; }
+    //- The face centres before this step's motion (m).
+    const std::vector<Vector>& oldCf() const { return moving_ ? oldCf_ : Cf_; }
+
     //- The current and previous time steps (s), for the time derivatives.
     void setTimeStep(double deltaT, double deltaT0) { deltaT_ = deltaT; deltaT0_ = deltaT0; }
     double deltaT() const { return deltaT_; }
@@ -107,6 +127,9 @@ private:
     std::vector<int> solutionD_;
     std::optional<FvSchemes> schemes_;
     double deltaT_ = 1, deltaT0_ = 1;
+    bool moving_ = false;
+    std::vector<double> meshPhi_, meshPhi0_;
+    std::vector<Vector> oldCf_;
 };
 
 } // namespace aqua

@@ -57,6 +57,19 @@ std::vector<Vector> reconstruct(const std::vector<double>& faceFlux, const FvMes
 //- The flux correction of Rhie-Chow type, ddtCorr(U, phi), with the ddt(U) scheme.
 std::vector<double> ddtCorr(const VolField<Vector>& U, const SurfaceField<double>& phi);
 
+//- The flux correction on a moving mesh from the face velocity Uf (m/s, kept by the solver
+//  as pimpleFoam does): the ddt scheme's fvcDdtUfCorr, with the current face areas.
+std::vector<double> ddtCorr(const VolField<Vector>& U, const SurfaceField<Vector>& Uf);
+
+//- The mesh flux the ddt scheme of `U` pairs with (m^3/s): Euler: the swept volume over
+//  deltaT; backward: (1 + c) phi - c phi0, c = deltaT/(deltaT + deltaT0), so that the space
+//  conservation law holds for the scheme's own combination of V, V0 and V00. Zeros if static.
+std::vector<double> meshPhi(const VolField<Vector>& U);
+
+//- phi -= meshPhi(U) (relative to the mesh motion) and back; nothing on a static mesh.
+void makeRelative(std::vector<double>& phi, const VolField<Vector>& U);
+void makeAbsolute(std::vector<double>& phi, const VolField<Vector>& U);
+
 //- Divergence of a cell tensor field linearly interpolated to faces (with boundary values).
 std::vector<Vector> divTensor(const std::vector<Tensor>& cells, const std::vector<Tensor>& boundary, const FvMesh& mesh);
 

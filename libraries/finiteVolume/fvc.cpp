@@ -420,6 +420,45 @@ std::vector<Vector> reconstruct(const std::vector<double>& phi, const FvMesh& m)
     return U;
 }
 
+namespace
+{
+
+//- The backward scheme's coefficients (coefft, coefft0, coefft00) for the time steps of `U`.
+struct BackwardCoeffs
+{
+    double coefft, coefft0, coefft00;
+};
+
+BackwardCoeffs backwardCoeffs(const FvMesh& m, const VolField<Vector>& U)
+{
+    const double deltaT = m.deltaT();
+    const double deltaT0 = U.nOldTimes() < 2 ? 1e15 : m.deltaT0();
+    const double coefft = 1 + deltaT / (deltaT + deltaT0);
+    const double coefft00 = deltaT * deltaT / (deltaT0 * (deltaT + deltaT0));
+    return {coefft, coefft + coefft00, coefft00};
+}
+
+//- ddtScheme::fvcDdtPhiCoeff (ddtPhiCoeff < 0): 1 - min(|phiCorr|/|phi|, 1), zero on empty
+//  patches and where U is fixed.
+std::vector<double> ddtCouplingCoeff(const VolField<Vector>& U, const std::vector<double>& phi, const std::vector<double>& phiCorr)
+{
+    std::vector<double> coeff(phi.size());
+    for (std::size_t f = 0; f < phi.size(); ++f)
+    {
+        coeff[f] = 1.0 - std::min(std::abs(phiCorr[f]) / (std::abs(phi[f]) + small), 1.0);
+    }
+    for (const auto& p : U.mesh().boundary())
+    {
+        if (p.isEmpty() || U.patchField(p.index).fixesValue())
+        {
+            std::fill(coeff.begin() + p.start, coeff.begin() + p.start + p.size, 0.0);
+        }
+    }
+    return coeff;
+}
+
+} // namespace
+
 std::vector<double> ddtCorr(const VolField<Vector>& U, const SurfaceField<double>& phi)
 {
     const FvMesh& m = U.mesh();
@@ -433,39 +472,91 @@ std::vector<double> ddtCorr(const VolField<Vector>& U, const SurfaceField<double
     const SurfaceField<double>& phi0 = phi.oldTime();
     const std::vector<double> phiU0 = flux(U0);
 
-    // Coupling coefficient (ddtScheme::fvcDdtPhiCoeff, ddtPhiCoeff < 0): 1 - min(|phiCorr|/|phi|, 1)
-    std::vector<double> phiCorr(nF), coeff(nF);
-    for (std::size_t f = 0; f < nF; ++f)
-    {
-        phiCorr[f] = phi0.values[f] - phiU0[f];
-        coeff[f] = 1.0 - std::min(std::abs(phiCorr[f]) / (std::abs(phi0.values[f]) + small), 1.0);
-    }
-    for (const auto& p : m.boundary())
-    {
-        if (p.isEmpty() || U.patchField(p.index).fixesValue())
-        {
-            std::fill(coeff.begin() + p.start, coeff.begin() + p.start + p.size, 0.0);
-        }
-    }
+    std::vector<double> phiCorr(nF);
+    for (std::size_t f = 0; f < nF; ++f) phiCorr[f] = phi0.values[f] - phiU0[f];
+    const std::vector<double> coeff = ddtCouplingCoeff(U, phi0.values, phiCorr);
     if (kind == DdtKind::Euler || U0.nOldTimes() == 0)
     {
         for (std::size_t f = 0; f < nF; ++f) corr[f] = coeff[f] * rDeltaT * phiCorr[f];
         return corr;
     }
     // backward
-    const double deltaT = m.deltaT();
-    const double deltaT0 = U.nOldTimes() < 2 ? 1e15 : m.deltaT0();
-    const double coefft = 1 + deltaT / (deltaT + deltaT0);
-    const double coefft00 = deltaT * deltaT / (deltaT0 * (deltaT + deltaT0));
-    const double coefft0 = coefft + coefft00;
+    const BackwardCoeffs c = backwardCoeffs(m, U);
     const SurfaceField<double>& phi00 = phi0.oldTime();
     const std::vector<double> phiU00 = flux(U0.oldTime());
     for (std::size_t f = 0; f < nF; ++f)
     {
         corr[f] = coeff[f] * rDeltaT
-                * ((coefft0 * phi0.values[f] - coefft00 * phi00.values[f]) - (coefft0 * phiU0[f] - coefft00 * phiU00[f]));
+                * ((c.coefft0 * phi0.values[f] - c.coefft00 * phi00.values[f]) - (c.coefft0 * phiU0[f] - c.coefft00 * phiU00[f]));
     }
     return corr;
+}
+
+std::vector<double> ddtCorr(const VolField<Vector>& U, const SurfaceField<Vector>& Uf)
+{
+    const FvMesh& m = U.mesh();
+    const DdtKind kind = m.schemes().ddt("ddt(" + U.name() + ")");
+    const std::size_t nF = std::size_t(m.nFaces());
+    std::vector<double> corr(nF, 0.0);
+    if (kind == DdtKind::steadyState) return corr;
+
+    const double rDeltaT = 1.0 / m.deltaT();
+    const VolField<Vector>& U0 = U.oldTime();
+    const SurfaceField<Vector>& Uf0 = Uf.oldTime();
+    const std::vector<Vector> U0f = interpolate(U0);
+    const auto& Sf = m.Sf();
+
+    // Coupling coefficient from the old flux of Uf and its difference to the interpolated U0
+    std::vector<double> phiUf0(nF), phiCorr(nF);
+    for (std::size_t f = 0; f < nF; ++f)
+    {
+        phiUf0[f] = dot(Sf[f], Uf0.values[f]);
+        phiCorr[f] = phiUf0[f] - dot(Sf[f], U0f[f]);
+    }
+    const std::vector<double> coeff = ddtCouplingCoeff(U, phiUf0, phiCorr);
+    if (kind == DdtKind::Euler || U0.nOldTimes() == 0)
+    {
+        for (std::size_t f = 0; f < nF; ++f) corr[f] = coeff[f] * rDeltaT * phiCorr[f];
+        return corr;
+    }
+    const BackwardCoeffs c = backwardCoeffs(m, U);
+    const SurfaceField<Vector>& Uf00 = Uf0.oldTime();
+    const std::vector<Vector> U00f = interpolate(U0.oldTime());
+    for (std::size_t f = 0; f < nF; ++f)
+    {
+        corr[f] = coeff[f] * rDeltaT
+                * dot(Sf[f], (c.coefft0 * Uf0.values[f] - c.coefft00 * Uf00.values[f]) - (c.coefft0 * U0f[f] - c.coefft00 * U00f[f]));
+    }
+    return corr;
+}
+
+std::vector<double> meshPhi(const VolField<Vector>& U)
+{
+    const FvMesh& m = U.mesh();
+    const DdtKind kind = m.schemes().ddt("ddt(" + U.name() + ")");
+    std::vector<double> phi = m.phi();
+    if (kind != DdtKind::backward || !m.moving()) return phi;
+    // (1 + c) phi - c phi0 with c = deltaT/(deltaT + deltaT0): coefft phi - coefft00 phi0 deltaT0/deltaT
+    const double deltaT = m.deltaT();
+    const double deltaT0 = U.nOldTimes() < 2 ? 1e15 : m.deltaT0();
+    const double c0_00 = deltaT / (deltaT + deltaT0);
+    const auto& phi0 = m.phi0();
+    for (std::size_t f = 0; f < phi.size(); ++f) phi[f] = (1 + c0_00) * phi[f] - c0_00 * phi0[f];
+    return phi;
+}
+
+void makeRelative(std::vector<double>& phi, const VolField<Vector>& U)
+{
+    if (!U.mesh().moving()) return;
+    const std::vector<double> mp = meshPhi(U);
+    for (std::size_t f = 0; f < phi.size(); ++f) phi[f] -= mp[f];
+}
+
+void makeAbsolute(std::vector<double>& phi, const VolField<Vector>& U)
+{
+    if (!U.mesh().moving()) return;
+    const std::vector<double> mp = meshPhi(U);
+    for (std::size_t f = 0; f < phi.size(); ++f) phi[f] += mp[f];
 }
 
 std::vector<Vector> divTensor(const std::vector<Tensor>& cells, const std::vector<Tensor>& boundary, const FvMesh& m)

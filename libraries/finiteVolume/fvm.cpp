@@ -101,6 +101,17 @@ FvMatrix<Type> ddt(VolField<Type>& vf)
     const double coefft00 = deltaT * deltaT / (deltaT0 * (deltaT + deltaT0));
     const double coefft0 = coefft + coefft00;
     const auto& x00 = vf.oldTime().oldTime().internal();
+    if (m.moving())
+    {
+        // old values with their old volumes (backwardDdtScheme on a moving mesh)
+        const auto& V00 = m.V00();
+        for (std::size_t c = 0; c < diag.size(); ++c)
+        {
+            diag[c] = coefft * rDeltaT * V[c];
+            M.source()[c] = rDeltaT * (coefft0 * V0[c] * x0[c] - coefft00 * V00[c] * x00[c]);
+        }
+        return M;
+    }
     for (std::size_t c = 0; c < diag.size(); ++c)
     {
         diag[c] = coefft * rDeltaT * V[c];

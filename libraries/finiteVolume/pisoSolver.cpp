@@ -92,7 +92,7 @@ void requireConverging(const std::vector<SolverPerformance>& perf, double time)
 
 } // namespace
 
-PisoSolver::PisoSolver(Time& runTime, std::ostream& log)
+PisoSolver::PisoSolver(Time& runTime, std::ostream& log, const MeshMotionFactories& factories)
 :
     runTime_(runTime),
     log_(log)
@@ -101,6 +101,14 @@ PisoSolver::PisoSolver(Time& runTime, std::ostream& log)
     log_ << "Create mesh for time = " << runTime.timeName() << "\n\n";
     mesh_ = std::make_unique<FvMesh>(FvMesh::read(caseDir));
     mesh_->setSchemes(FvSchemes(readDictionary(caseDir / "system/fvSchemes")));
+    motion_ = readMeshMotion(caseDir, mesh_->polyMesh(), factories);
+    if (motion_)
+    {
+        log_ << "Selecting dynamicFvMesh: " << motion_->description() << '\n';
+        newPoints_.resize(mesh_->polyMesh().points.size());
+        motion_->placePoints(runTime.value(), newPoints_);
+        mesh_->resetPoints(newPoints_);
+    }
     fvSolution_ = readDictionary(caseDir / "system/fvSolution");
     readControls();
 
@@ -141,6 +149,13 @@ PisoSolver::PisoSolver(Time& runTime, std::ostream& log)
         phi_->values = fvc::flux(*U_);
     }
 
+    if (motion_)
+    {
+        log_ << "Constructing face velocity Uf\n";
+        Uf_ = std::make_unique<SurfaceField<Vector>>("Uf", *mesh_, U_->dimensions());
+        Uf_->values = fvc::interpolate(*U_);
+    }
+
     // Reference level of p when no boundary fixes it (setRefCell)
     if (p_->needReference())
     {
@@ -175,15 +190,27 @@ void PisoSolver::readControls()
     nCorrectors_ = piso.getOrDefault<int>("nCorrectors", 1);
     nNonOrthCorrectors_ = piso.getOrDefault<int>("nNonOrthogonalCorrectors", 0);
     momentumPredictor_ = piso.getOrDefault<bool>("momentumPredictor", true);
+    correctPhi_ = piso.getOrDefault<bool>("correctPhi", true);
     if (nCorrectors_ < 1) piso.lookupEntry("nCorrectors").fail("nCorrectors must be at least 1");
     if (nNonOrthCorrectors_ < 0) piso.lookupEntry("nNonOrthogonalCorrectors").fail("nNonOrthogonalCorrectors must be 0 or more");
 }
 
 std::pair<double, double> PisoSolver::courantNumber() const
 {
+    return courantNumberOf(phi_->values);
+}
+
+std::pair<double, double> PisoSolver::meshCourantNumber() const
+{
+    if (!mesh_->moving()) return {0, 0};
+    return courantNumberOf(mesh_->phi());
+}
+
+std::pair<double, double> PisoSolver::courantNumberOf(const std::vector<double>& faceFlux) const
+{
     const FvMesh& m = *mesh_;
-    std::vector<double> magPhi(phi_->values.size());
-    for (std::size_t f = 0; f < magPhi.size(); ++f) magPhi[f] = std::abs(phi_->values[f]);
+    std::vector<double> magPhi(faceFlux.size());
+    for (std::size_t f = 0; f < magPhi.size(); ++f) magPhi[f] = std::abs(faceFlux[f]);
     const std::vector<double> sumPhi = fvc::surfaceSum(magPhi, m);
     double maxRatio = 0, sum = 0, volume = 0;
     for (std::size_t c = 0; c < sumPhi.size(); ++c)
@@ -194,6 +221,102 @@ std::pair<double, double> PisoSolver::courantNumber() const
     }
     const double dt = runTime_.deltaT();
     return {0.5 * (sum / volume) * dt, 0.5 * maxRatio * dt};
+}
+
+BoundaryContext PisoSolver::boundaryContext() const
+{
+    return {runTime_.value(), phi_.get(), motion_ ? &meshPhiU_ : nullptr};
+}
+
+void PisoSolver::moveMesh()
+{
+    FvMesh& m = *mesh_;
+    motion_->placePoints(runTime_.value(), newPoints_);
+    const label bad = m.movePoints(newPoints_);
+    if (bad >= 0)
+    {
+        const Vector& x = m.C()[std::size_t(bad)];
+        std::ostringstream os;
+        os << "The mesh motion inverts cell " << bad << " at time " << runTime_.timeName() << " (volume "
+           << m.V()[std::size_t(bad)] << " m^3, centre (" << x.x << ' ' << x.y << ' ' << x.z
+           << ")). Check the motion (animateBoundary's quality report) or shorten the time range;"
+              " the last written time folder is kept.";
+        throw FatalError(os.str());
+    }
+    meshPhiU_ = fvc::meshPhi(*U_);
+    if (correctPhi_) correctPhi();
+    const auto [meanCo, maxCo] = meshCourantNumber();
+    log_ << "Mesh Courant Number mean: " << meanCo << " max: " << maxCo << '\n';
+}
+
+void PisoSolver::correctPhi()
+{
+    // pimpleFoam's correctPhi (CorrectPhi with rAUf = 1 s): the absolute flux of the face
+    // velocity through the moved faces, the wall fluxes of the moved fixed-value patches, then
+    // a projection onto div(phi) = 0 (pcorr, zero gradient where p has none fixed), then
+    // relative to the mesh motion.
+    const FvMesh& m = *mesh_;
+    const auto& Sf = m.Sf();
+    std::vector<double>& phi = phi_->values;
+    for (std::size_t f = 0; f < Sf.size(); ++f) phi[f] = dot(Sf[f], Uf_->values[f]);
+    U_->correctBoundaryConditions(boundaryContext());
+    for (const auto& pt : m.boundary())
+    {
+        if (pt.isEmpty())
+        {
+            std::fill(phi.begin() + pt.start, phi.begin() + pt.start + pt.size, 0.0);
+            continue;
+        }
+        if (!U_->patchField(pt.index).fixesValue()) continue;
+        const auto ub = U_->patchValues(pt);
+        for (label i = 0; i < pt.size; ++i) phi[std::size_t(pt.start + i)] = dot(Sf[std::size_t(pt.start + i)], ub[std::size_t(i)]);
+    }
+    if (!pcorr_)
+    {
+        pcorr_ = std::make_unique<VolScalarField>("pcorr", m, p_->dimensions());
+        for (const auto& pt : m.boundary())
+        {
+            const std::string type = pt.isEmpty() ? "empty" : p_->patchField(pt.index).fixesValue() ? "fixedValue" : "zeroGradient";
+            const Dictionary d = parseDictionary("type " + type + "; value uniform 0;", "pcorr boundary condition " + pt.name);
+            pcorr_->setPatchField(pt.index, PatchField<double>::New(pt, m, d, "pcorr"));
+        }
+    }
+    if (p_->needReference())
+    {
+        fvc::makeRelative(phi, *U_);
+        adjustPhi(phi);
+        fvc::makeAbsolute(phi, *U_);
+    }
+    std::fill(pcorr_->internal().begin(), pcorr_->internal().end(), 0.0);
+    pcorr_->evaluateBoundaries();
+    const std::vector<double> divPhi = fvc::div(phi, m);
+    for (int nonOrth = 0; nonOrth <= nNonOrthCorrectors_; ++nonOrth)
+    {
+        FvMatrix<double> pcorrEqn = fvm::laplacian(1.0, *pcorr_, "laplacian(rAUf,pcorr)") == divPhi;
+        pcorrEqn.setReference(0, 0);
+        const Dictionary& solvers = fvSolution_.subDict("solvers");
+        const Dictionary& controls = solvers.found("pcorrFinal") ? solvers.subDict("pcorrFinal") : solvers.subDict("pcorr");
+        requireConverging(pcorrEqn.solve(controls, log_), runTime_.value());
+        if (nonOrth == nNonOrthCorrectors_)
+        {
+            const std::vector<double> flux = pcorrEqn.flux();
+            for (std::size_t f = 0; f < phi.size(); ++f) phi[f] -= flux[f];
+        }
+    }
+    continuityErrors();
+    fvc::makeRelative(phi, *U_);
+}
+
+void PisoSolver::correctUf()
+{
+    // Uf = interpolate(U) with its normal component from the absolute flux (fvc::correctUf)
+    const FvMesh& m = *mesh_;
+    Uf_->values = fvc::interpolate(*U_);
+    for (std::size_t f = 0; f < Uf_->values.size(); ++f)
+    {
+        const Vector n = m.Sf()[f] / m.magSf()[f];
+        Uf_->values[f] += (phi_->values[f] / m.magSf()[f] - dot(n, Uf_->values[f])) * n;
+    }
 }
 
 void PisoSolver::run(const std::function<void()>& afterStep)
@@ -223,8 +346,13 @@ void PisoSolver::step()
 
     const auto [meanCo, maxCo] = courantNumber();
     log_ << "Courant Number mean: " << meanCo << " max: " << maxCo << '\n';
+    if (motion_)
+    {
+        Uf_->storeOldTime();
+        moveMesh();
+    }
 
-    const BoundaryContext ctx{runTime_.value(), phi_.get()};
+    const BoundaryContext ctx = boundaryContext();
     U_->correctBoundaryConditions(ctx);
     p_->correctBoundaryConditions(ctx);
 
@@ -270,10 +398,10 @@ void PisoSolver::momentumPredictor()
         const auto perf = UEqn_->solve(fvSolution_.subDict("solvers").subDict("U"), log_);
         UEqn_->source() = source;
         requireConverging(perf, runTime_.value());
-        U.correctBoundaryConditions({runTime_.value(), phi_.get()});
+        U.correctBoundaryConditions(boundaryContext());
     }
     // The flux correction depends on the old time levels only: once per step.
-    ddtCorr_ = fvc::ddtCorr(U, *phi_);
+    ddtCorr_ = motion_ ? fvc::ddtCorr(U, *Uf_) : fvc::ddtCorr(U, *phi_);
 }
 
 void PisoSolver::pressureCorrector(int corr)
@@ -304,7 +432,16 @@ void PisoSolver::pressureCorrector(int corr)
     const std::vector<double> rAUf = fvc::interpolate(rAU, m);
     std::vector<double> phiHbyA = fvc::flux(HbyA);
     for (std::size_t f = 0; f < phiHbyA.size(); ++f) phiHbyA[f] += rAUf[f] * ddtCorr_[f];
-    adjustPhi(phiHbyA);
+    if (motion_ && p.needReference())
+    {
+        fvc::makeRelative(phiHbyA, U);
+        adjustPhi(phiHbyA);
+        fvc::makeAbsolute(phiHbyA, U);
+    }
+    else
+    {
+        adjustPhi(phiHbyA);
+    }
     constrainPressure(phiHbyA, rAUf);
 
     const std::vector<double> divPhiHbyA = fvc::div(phiHbyA, m);
@@ -329,7 +466,12 @@ void PisoSolver::pressureCorrector(int corr)
 
     const auto gradp = fvc::grad(p);
     for (std::size_t c = 0; c < nC; ++c) U.internal()[c] = HbyA.internal()[c] - rAU[c] * gradp.internal[c];
-    U.correctBoundaryConditions({runTime_.value(), phi_.get()});
+    U.correctBoundaryConditions(boundaryContext());
+    if (motion_)
+    {
+        correctUf();
+        fvc::makeRelative(phi_->values, U);
+    }
 }
 
 void PisoSolver::adjustPhi(std::vector<double>& phiHbyA) const
@@ -429,6 +571,7 @@ void PisoSolver::write()
     U_->write(dir.path(), opts);
     p_->write(dir.path(), opts);
     phi_->write(dir.path(), opts);
+    if (motion_) writeMovedPoints(dir.path(), mesh_->polyMesh().points, opts);
     if (mesh_->schemes().ddt("ddt(U)") == DdtKind::backward && U_->nOldTimes() > 0)
     {
         // The previous time level, for an exact restart (OpenFOAM writes U_0 and phi_0 too).

@@ -16,11 +16,22 @@
 // constant/turbulenceProperties (simulationType laminar) runs with pisoFoam's, which adds the
 // explicit part of the viscous stress div(nu dev2(T(grad U))). The solver reads and writes the
 // case directory as OpenFOAM does and logs as OpenFOAM does, plus a progress line with an ETA.
-// Moving meshes (a later issue) will move the points at the start of step(), before the
-// fluxes are made relative; the old-time volumes and fluxes are already kept for that.
+//
+// Moving meshes (constant/dynamicMeshDict, meshMotion.hpp) run the arbitrary Lagrangian-
+// Eulerian form of pimpleFoam with nOuterCorrectors 1 (v1912): at the start of step() the
+// points are placed at the new time and every face's swept volume gives the mesh flux
+// (fvMesh::movePoints); with `correctPhi` (PISO dict, default yes as pimpleFoam) the flux is
+// rebuilt from the face velocity Uf on the moved faces and the moved walls' velocities, made
+// divergence-free by a pressure-like projection (pcorr) and made relative to the mesh
+// motion (without it the previous step's relative flux is kept, as pimpleFoam does); ddt uses the old volumes (V0, V00); the Rhie-Chow correction uses Uf (ddtCorr(U,
+// Uf)); the pressure equation balances the absolute flux, the convection uses the relative
+// one; Uf is corrected after each pressure corrector (fvc::correctUf). movingWallVelocity
+// takes the wall velocity from the swept volumes. The mesh Courant number is logged every
+// step, and a cell whose volume becomes non-positive stops the run naming time and cell.
 #pragma once
 
 #include "fvOperators.hpp"
+#include "meshMotion.hpp"
 #include "time.hpp"
 
 #include <chrono>
@@ -38,7 +49,8 @@ class PisoSolver
 public:
     //- Read the case (mesh, fields, transportProperties, fvSchemes, fvSolution) at the
     //  runTime's start time.
-    PisoSolver(Time& runTime, std::ostream& log);
+    //  `factories` provide mesh motions that live outside finiteVolume (skinnedMotion).
+    PisoSolver(Time& runTime, std::ostream& log, const MeshMotionFactories& factories = {});
 
     //- Advance to the end time, writing time folders as controlDict says; `afterStep`
     //  (e.g. the function objects) runs at the end of every step.
@@ -55,14 +67,27 @@ public:
 
     //- Courant number of the current flux and time step: (mean, max).
     std::pair<double, double> courantNumber() const;
+    //- Courant number of the mesh motion in this step (mean, max); zeros on a static mesh.
+    std::pair<double, double> meshCourantNumber() const;
+    //- Does the mesh move (a dynamicMeshDict other than staticFvMesh)?
+    bool moving() const { return motion_ != nullptr; }
+    //- The face velocity (m/s) of a moving mesh (nullptr on a static one).
+    const SurfaceField<Vector>* Uf() const { return Uf_.get(); }
+    //- The mesh flux of the ddt scheme of U in this step (m^3/s per face; empty if static).
+    const std::vector<double>& meshPhi() const { return meshPhiU_; }
 
 private:
     void readControls();
+    std::pair<double, double> courantNumberOf(const std::vector<double>& faceFlux) const;
     void momentumPredictor();
     void pressureCorrector(int corr);
     void adjustPhi(std::vector<double>& phiHbyA) const;
     void constrainPressure(const std::vector<double>& phiHbyA, const std::vector<double>& rAUf);
     void continuityErrors();
+    void moveMesh();
+    void correctPhi();
+    void correctUf();
+    BoundaryContext boundaryContext() const;
     void checkFinite() const;
     void write();
     void logProgress();
@@ -83,6 +108,12 @@ private:
     std::unique_ptr<VolScalarField> p_;
     std::unique_ptr<SurfaceScalarField> phi_;
     std::optional<FvMatrix<Vector>> UEqn_;
+    std::unique_ptr<MeshMotion> motion_;
+    std::unique_ptr<SurfaceField<Vector>> Uf_;
+    std::unique_ptr<VolScalarField> pcorr_;   // the flux projection after the motion
+    bool correctPhi_ = true;                    // PISO correctPhi (pimpleFoam's default on moving meshes)
+    std::vector<Vector> newPoints_;     // m, workspace of the motion
+    std::vector<double> meshPhiU_;      // m^3/s
     std::vector<double> ddtCorr_;       // m^3/s^2, per face, this step's
     double cumulativeContErr_ = 0;
     std::chrono::steady_clock::time_point wallStart_;

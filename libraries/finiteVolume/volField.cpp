@@ -5,6 +5,7 @@
 #include "function1.hpp"
 
 #include <algorithm>
+#include <type_traits>
 
 namespace aqua
 {
@@ -186,6 +187,34 @@ public:
 
 private:
     Function1<Type> function_;
+};
+
+//- movingWallVelocity (OpenFOAM's movingWallVelocityFvPatchVectorField): on a moving mesh the
+//  wall moves with its faces: the tangential velocity is the face centre's displacement over
+//  the step, the normal velocity the face's mesh flux over its area, so no fluid crosses the
+//  wall relative to it (phi - meshPhi = 0 there). On a static mesh the value as given.
+class MovingWallVelocity : public FixedValue<Vector>
+{
+public:
+    MovingWallVelocity(const FvPatch& p, const FvMesh& m, Dictionary d)
+    :
+        FixedValue<Vector>(p, m, "movingWallVelocity", d, readPatchValues<Vector>(d, "value", p))
+    {}
+    void updateCoeffs(const VolField<Vector>&, const BoundaryContext& ctx) override
+    {
+        const FvMesh& m = *this->mesh_;
+        if (!m.moving() || !ctx.meshPhi) return;
+        const double rDeltaT = 1.0 / m.deltaT();
+        for (label i = 0; i < patch_->size; ++i)
+        {
+            const std::size_t f = std::size_t(patch_->start + i);
+            const Vector Up = (m.Cf()[f] - m.oldCf()[f]) * rDeltaT;
+            const Vector n = nf(i);
+            const double Un = (*ctx.meshPhi)[f] / (m.magSf()[f] + 1e-300);
+            values_[std::size_t(i)] = Up + (Un - dot(n, Up)) * n;
+        }
+    }
+    std::unique_ptr<PatchField<Vector>> clone() const override { return std::make_unique<MovingWallVelocity>(*this); }
 };
 
 template<class Type>
@@ -438,6 +467,10 @@ std::unique_ptr<PatchField<Type>> PatchField<Type>::New
             "Boundary condition " + type + " on patch " + p.name + " of field " + fieldName
           + " needs a mesh patch of type " + type + " (it is " + p.type + ")"
         );
+    }
+    if constexpr (std::is_same_v<Type, Vector>)
+    {
+        if (type == "movingWallVelocity") return std::make_unique<MovingWallVelocity>(p, m, d);
     }
     if (type == "fixedValue" || type == "movingWallVelocity")
     {

@@ -28,6 +28,7 @@ struct BoundaryContext
 {
     double time = 0;                                // s
     const SurfaceField<double>* phi = nullptr;      // m^3/s, for inletOutlet
+    const std::vector<double>* meshPhi = nullptr;   // m^3/s per face, for movingWallVelocity on a moving mesh
 };
 
 //- A boundary condition on one patch, with OpenFOAM's coefficient interface: on face f of

@@ -1,0 +1,286 @@
+#include "meshMotion.hpp"
+
+#include "atomicWrite.hpp"
+#include "dictionaryIO.hpp"
+#include "token.hpp"
+#include "tokenizer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <ostream>
+#include <sstream>
+
+namespace aqua
+{
+
+namespace fs = std::filesystem;
+
+namespace
+{
+
+const std::vector<std::string> dynamicFvMeshTypes
+{
+    "staticFvMesh", "dynamicMotionSolverFvMesh", "solidBodyMotionFvMesh", "skinnedMotion"
+};
+
+//- Rotation of v by `angle` (rad) about the unit vector `axis` (right-handed, Rodrigues).
+Vector rotate(const Vector& axis, double angle, const Vector& v)
+{
+    const double c = std::cos(angle), s = std::sin(angle);
+    return c * v + s * cross(axis, v) + (1 - c) * dot(axis, v) * axis;
+}
+
+//- OpenFOAM's optionalSubDict: <name> when present, else `dict` itself.
+const Dictionary& optionalSubDict(const Dictionary& dict, const std::string& name)
+{
+    const Dictionary* sub = dict.findDict(name);
+    return sub ? *sub : dict;
+}
+
+double readOmega(const Dictionary& dict)
+{
+    const Entry& e = dict.lookupEntry("omega");
+    try
+    {
+        return e.get<double>();
+    }
+    catch (const FatalIOError&)
+    {
+        e.fail("omega must be a constant angular velocity in rad/s (a number)");
+    }
+}
+
+} // namespace
+
+const std::vector<std::string>& SolidBodyMotion::functionNames()
+{
+    static const std::vector<std::string> names
+    {
+        "linearMotion", "rotatingMotion", "oscillatingLinearMotion", "oscillatingRotatingMotion"
+    };
+    return names;
+}
+
+SolidBodyMotion::SolidBodyMotion(const Dictionary& dict, const PolyMesh& mesh, const fs::path& caseDir)
+:
+    points0_(mesh.points)
+{
+    const std::string name = dict.getChoice("solidBodyMotionFunction", functionNames());
+    const Dictionary& coeffs = optionalSubDict(dict, name + "Coeffs");
+    if (name == "linearMotion")
+    {
+        function_ = Function::linearMotion;
+        velocity_ = coeffs.get<Vector>("velocity");
+    }
+    else if (name == "rotatingMotion")
+    {
+        function_ = Function::rotatingMotion;
+        origin_ = coeffs.get<Vector>("origin");
+        axis_ = coeffs.get<Vector>("axis");
+        if (!(mag(axis_) > 0)) coeffs.lookupEntry("axis").fail("axis must not be the zero vector");
+        axis_ = axis_ / mag(axis_);
+        omega_ = readOmega(coeffs);
+    }
+    else if (name == "oscillatingLinearMotion")
+    {
+        function_ = Function::oscillatingLinearMotion;
+        amplitude_ = coeffs.get<Vector>("amplitude");
+        omega_ = coeffs.get<double>("omega");
+    }
+    else
+    {
+        function_ = Function::oscillatingRotatingMotion;
+        origin_ = coeffs.get<Vector>("origin");
+        amplitude_ = coeffs.get<Vector>("amplitude");
+        omega_ = coeffs.get<double>("omega");
+    }
+
+    // The points that move: those of the cells of a cellZone (or cellSet), else all.
+    const bool hasZone = dict.found("cellZone") && dict.get<std::string>("cellZone") != "none";
+    const bool hasSet = dict.found("cellSet") && dict.get<std::string>("cellSet") != "none";
+    if (hasZone && hasSet) dict.fail("Give either cellZone or cellSet, not both", "cellSet");
+    std::vector<label> cells;
+    if (hasZone)
+    {
+        zone_ = dict.get<std::string>("cellZone");
+        const Zone* z = nullptr;
+        std::vector<std::string> names;
+        for (const auto& cz : mesh.cellZones)
+        {
+            names.push_back(cz.name);
+            if (cz.name == zone_) z = &cz;
+        }
+        if (!z) dict.lookupEntry("cellZone").fail("No cellZone called " + zone_ + " in constant/polyMesh/cellZones", names);
+        cells = z->addressing;
+    }
+    else if (hasSet)
+    {
+        zone_ = dict.get<std::string>("cellSet");
+        const fs::path setFile = caseDir / "constant/polyMesh/sets" / zone_;
+        const std::string text = readFileContents(setFile);
+        Tokenizer tok(text, setFile.string());
+        readHeader(tok);
+        // A cellSet is a labelList (or labelHashSet): N ( l0 l1 ... )
+        Token t = tok.next();
+        if (t.isLabel()) t = tok.next();
+        if (!t.isPunct('('))
+        {
+            throw FatalIOError("Expected the list of cell labels of cellSet " + zone_, {setFile.string(), t.line, t.line});
+        }
+        for (t = tok.next(); !t.isPunct(')'); t = tok.next())
+        {
+            if (!t.isLabel())
+            {
+                throw FatalIOError("Expected a cell label in cellSet " + zone_, {setFile.string(), t.line, t.line});
+            }
+            cells.push_back(label(t.labelValue));
+        }
+    }
+    if (zone_.empty())
+    {
+        movingPoints_.resize(points0_.size());
+        for (std::size_t i = 0; i < movingPoints_.size(); ++i) movingPoints_[i] = label(i);
+        return;
+    }
+    std::vector<char> inZone(std::size_t(mesh.nCells()), 0), moves(points0_.size(), 0);
+    for (label c : cells)
+    {
+        if (c < 0 || c >= mesh.nCells()) dict.fail("Cell " + std::to_string(c) + " of " + zone_ + " is not a cell of the mesh");
+        inZone[std::size_t(c)] = 1;
+    }
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+    {
+        const bool own = inZone[std::size_t(mesh.owner[f])];
+        const bool nei = f < mesh.neighbour.size() && inZone[std::size_t(mesh.neighbour[f])];
+        if (!own && !nei) continue;
+        for (label p : mesh.faces[f]) moves[std::size_t(p)] = 1;
+    }
+    for (std::size_t i = 0; i < moves.size(); ++i)
+    {
+        if (moves[i]) movingPoints_.push_back(label(i));
+    }
+}
+
+std::string SolidBodyMotion::description() const
+{
+    std::ostringstream os;
+    os << "solidBody " << functionNames()[std::size_t(function_)] << " of "
+       << (zone_.empty() ? std::string("the whole mesh") : "zone " + zone_) << " (" << movingPoints_.size() << " points)";
+    return os.str();
+}
+
+Vector SolidBodyMotion::transform(double t, const Vector& x0) const
+{
+    switch (function_)
+    {
+        case Function::linearMotion:
+            return x0 + t * velocity_;
+        case Function::rotatingMotion:
+            return origin_ + rotate(axis_, omega_ * t, x0 - origin_);
+        case Function::oscillatingLinearMotion:
+            return x0 + std::sin(omega_ * t) * amplitude_;
+        case Function::oscillatingRotatingMotion:
+        {
+            // R = Rx Ry Rz (OpenFOAM's quaternion::XYZ), the angles in degrees
+            const Vector a = (std::numbers::pi / 180 * std::sin(omega_ * t)) * amplitude_;
+            Vector v = x0 - origin_;
+            v = rotate({0, 0, 1}, a.z, v);
+            v = rotate({0, 1, 0}, a.y, v);
+            v = rotate({1, 0, 0}, a.x, v);
+            return origin_ + v;
+        }
+    }
+    return x0;
+}
+
+void SolidBodyMotion::placePoints(double t, std::span<Vector> points) const
+{
+    AQUA_CHECK(points.size() == points0_.size(), "placePoints needs one position per mesh point");
+    std::copy(points0_.begin(), points0_.end(), points.begin());
+    for (label i : movingPoints_) points[std::size_t(i)] = transform(t, points0_[std::size_t(i)]);
+}
+
+std::unique_ptr<MeshMotion> readMeshMotion
+(
+    const fs::path& caseDir,
+    const PolyMesh& mesh,
+    const MeshMotionFactories& factories
+)
+{
+    const fs::path file = caseDir / "constant/dynamicMeshDict";
+    std::error_code ec;
+    if (!fs::exists(file, ec)) return nullptr;
+    const Dictionary dict = readDictionary(file, caseDir);
+    std::vector<std::string> types = dynamicFvMeshTypes;
+    for (const auto& [name, factory] : factories)
+    {
+        if (std::find(types.begin(), types.end(), name) == types.end()) types.push_back(name);
+    }
+    const std::string type = dict.getChoiceOrDefault("dynamicFvMesh", types, "staticFvMesh");
+    if (type == "staticFvMesh") return nullptr;
+    if (const auto it = factories.find(type); it != factories.end()) return it->second(dict, caseDir, mesh);
+    if (type == "skinnedMotion")
+    {
+        {
+            dict.lookupEntry("dynamicFvMesh").fail
+            (
+                "dynamicFvMesh skinnedMotion needs the skinning library (libraries/skinning), which this "
+                "program was built without; the choices available here are",
+                {"staticFvMesh", "dynamicMotionSolverFvMesh", "solidBodyMotionFvMesh"}
+            );
+        }
+    }
+    if (type == "solidBodyMotionFvMesh")
+    {
+        return std::make_unique<SolidBodyMotion>(optionalSubDict(dict, "solidBodyMotionFvMeshCoeffs"), mesh, caseDir);
+    }
+    // dynamicMotionSolverFvMesh: the motion solver under `motionSolver` (v1712 on) or `solver`
+    const Dictionary& solverDict = optionalSubDict(dict, "dynamicMotionSolverFvMeshCoeffs");
+    const char* key = solverDict.found("motionSolver") ? "motionSolver" : "solver";
+    if (!solverDict.found(key))
+    {
+        solverDict.fail("dynamicMotionSolverFvMesh needs a motionSolver", "motionSolver", {"solidBody"});
+    }
+    const std::string solver = solverDict.getChoice(key, {"solidBody"});
+    return std::make_unique<SolidBodyMotion>(optionalSubDict(solverDict, solver + "Coeffs"), mesh, caseDir);
+}
+
+void writeMovedPoints(const fs::path& timeDir, std::span<const Vector> points, const WriteOptions& opts)
+{
+    const fs::path dir = timeDir / "polyMesh";
+    fs::create_directories(dir);
+    FoamFileHeader h;
+    h.className = "vectorField";
+    h.object = "points";
+    h.location = timeDir.filename().string() + "/polyMesh";
+    writeFileAtomically(dir / "points", [&](std::ostream& os)
+    {
+        writeFoamHeader(os, h, opts);
+        os << '\n' << points.size() << '\n' << '(';
+        if (opts.format.binary)
+        {
+            os.write(reinterpret_cast<const char*>(points.data()), std::streamsize(points.size() * sizeof(Vector)));
+            os << ")\n";
+        }
+        else
+        {
+            os << '\n';
+            std::string buf;
+            for (const auto& p : points)
+            {
+                buf += '(';
+                buf += formatScalar(p.x, opts.precision);
+                buf += ' ';
+                buf += formatScalar(p.y, opts.precision);
+                buf += ' ';
+                buf += formatScalar(p.z, opts.precision);
+                buf += ")\n";
+            }
+            os << buf << ")\n";
+        }
+        writeFoamFooter(os);
+    });
+}
+
+} // namespace aqua
