@@ -1,5 +1,7 @@
 #include "readC3d.hpp"
 
+#include "wholeNumber.hpp"
+
 #include "error.hpp"
 
 #include <cmath>
@@ -70,7 +72,27 @@ C3dFile readC3d(const std::filesystem::path& file, const C3dReadOptions& options
     const int headerDataStart = codec.uint16(&bytes[16]);
     const double headerRate = codec.float32(&bytes[20]);
 
-    const int nPoints = static_cast<int>(number("POINT", "USED", headerPoints, true));
+    // A count or block number as an int; a float parameter outside int's range is bad input.
+    auto count = [&](const char* group, const char* key, int headerValue)
+    {
+        const double v = number(group, key, headerValue, true);
+        const auto n = wholeNumberAsInt(v);
+        if (!n)
+        {
+            const C3dParameter* p = findParam(group, key);
+            fail(std::string(group) + ":" + key + " must be a whole number, not " + std::to_string(v), p ? p->offset : 0,
+                 std::string(group) + ":" + key);
+        }
+        return *n;
+    };
+    const int nPoints = count("POINT", "USED", headerPoints);
+    auto rounded = [&](const C3dParameter& p, bool asUnsigned)
+    {
+        const double v = params.number(p, asUnsigned);
+        const auto n = wholeNumberAsInt(std::round(v));
+        if (!n) fail(p.fullName() + " must be a whole number, not " + std::to_string(v), p.offset, p.fullName());
+        return *n;
+    };
     if (nPoints != headerPoints)
     {
         c3d.warnings.push_back("POINT:USED is " + std::to_string(nPoints) + ", the header says "
@@ -85,7 +107,7 @@ C3dFile readC3d(const std::filesystem::path& file, const C3dReadOptions& options
         fail("The point rate (POINT:RATE) is " + std::to_string(m.rate) + " Hz; it must be positive",
              p ? p->offset : 20, "POINT:RATE");
     }
-    const int dataStartBlock = static_cast<int>(number("POINT", "DATA_START", headerDataStart, true));
+    const int dataStartBlock = count("POINT", "DATA_START", headerDataStart);
     if (dataStartBlock < 2)
     {
         const C3dParameter* p = findParam("POINT", "DATA_START");
@@ -101,7 +123,11 @@ C3dFile readC3d(const std::filesystem::path& file, const C3dReadOptions& options
     const C3dParameter* actualEnd = findParam("TRIAL", "ACTUAL_END_FIELD");
     auto field = [](const C3dParameter& p)
     {
-        auto word = [&](std::size_t i) { return i < p.values.size() ? static_cast<long>(p.values[i]) & 0xffff : 0L; };
+        auto word = [&](std::size_t i)
+        {
+            const auto w = i < p.values.size() ? wholeNumberAsInt(p.values[i]) : std::optional<int>(0);
+            return w ? long(*w) & 0xffff : 0L;
+        };
         return word(0) + 65536 * word(1);
     };
     if (actualStart && actualEnd && actualStart->type == 2 && actualEnd->type == 2)
@@ -111,11 +137,11 @@ C3dFile readC3d(const std::filesystem::path& file, const C3dReadOptions& options
     }
     else if (const C3dParameter* longFrames = findParam("POINT", "LONG_FRAMES"))
     {
-        nFrames = static_cast<int>(std::lround(params.number(*longFrames)));
+        nFrames = rounded(*longFrames, false);
     }
     else if (const C3dParameter* frames = findParam("POINT", "FRAMES"))
     {
-        nFrames = static_cast<int>(std::lround(params.number(*frames, true)));
+        nFrames = rounded(*frames, true);
     }
     if (nFrames != headerFrames && headerFrames != 65535)
     {
@@ -129,13 +155,14 @@ C3dFile readC3d(const std::filesystem::path& file, const C3dReadOptions& options
     c3d.analogSamplesPerFrame = headerAnalog;
     if (const C3dParameter* used = findParam("ANALOG", "USED"))
     {
-        c3d.nAnalogChannels = static_cast<int>(params.number(*used, true));
+        c3d.nAnalogChannels = rounded(*used, true);
         c3d.analogRate = number("ANALOG", "RATE", 0);
         if (c3d.nAnalogChannels > 0)
         {
             const double ratio = c3d.analogRate / m.rate;
-            const long perChannel = std::lround(ratio);
-            if (perChannel < 1 || std::abs(ratio - static_cast<double>(perChannel)) > 1e-6 * ratio)
+            const long perChannel = std::isfinite(ratio) && ratio < 1e9 ? std::lround(ratio) : 0;
+            if (perChannel < 1 || std::abs(ratio - static_cast<double>(perChannel)) > 1e-6 * ratio
+             || double(perChannel) * c3d.nAnalogChannels > double(std::numeric_limits<int>::max()))
             {
                 c3d.warnings.push_back("ANALOG:RATE / POINT:RATE = " + std::to_string(ratio)
                                        + " is not a whole number; the header's analog count is used");

@@ -37,12 +37,16 @@ MarkerData readQualisysTsv(const std::filesystem::path& file)
             const double v = parseNumber(f[1], name, line, key);
             if (key == "FREQUENCY")
             {
-                if (!(v > 0)) fail("FREQUENCY must be positive (Hz), not " + f[1], line, key);
+                if (!(v > 0) || !std::isfinite(v)) fail("FREQUENCY must be positive (Hz), not " + f[1], line, key);
                 m.rate = v;
             }
             else
             {
-                if (v < 0 || v != std::floor(v)) fail(key + " must be a whole number, not " + f[1], line, key);
+                if (v < 0 || v != std::floor(v) || v > std::numeric_limits<int>::max())
+                {
+                    fail(key + " must be a whole number up to " + std::to_string(std::numeric_limits<int>::max())
+                         + ", not " + f[1], line, key);
+                }
                 (key == "NO_OF_FRAMES" ? nFrames : nMarkersDeclared) = static_cast<int>(v);
             }
         }

@@ -1,5 +1,7 @@
 #include "readTrc.hpp"
 
+#include "wholeNumber.hpp"
+
 #include "dictionaryIO.hpp"
 #include "error.hpp"
 #include "textTable.hpp"
@@ -57,7 +59,7 @@ MarkerData readTrc(const std::filesystem::path& file)
         if (!header[i].empty()) m.labels.push_back(header[i]);
     }
     const int nMarkers = m.nMarkers();
-    if (nMarkers != static_cast<int>(nMarkersDeclared))
+    if (wholeNumberAsInt(nMarkersDeclared) != nMarkers)
     {
         fail("NumMarkers is " + value("NumMarkers") + " but line 4 names " + std::to_string(nMarkers) + " markers", 4, "NumMarkers");
     }
@@ -71,7 +73,7 @@ MarkerData readTrc(const std::filesystem::path& file)
         rowLines.push_back(static_cast<int>(r) + 1);
     }
     const int nFrames = static_cast<int>(rows.size());
-    if (nFrames != static_cast<int>(nFramesDeclared))
+    if (wholeNumberAsInt(nFramesDeclared) != nFrames)
     {
         fail("NumFrames is " + value("NumFrames") + " but the file has " + std::to_string(nFrames) + " data rows", 3, "NumFrames");
     }
@@ -88,7 +90,12 @@ MarkerData readTrc(const std::filesystem::path& file)
             fail("A data row has " + std::to_string(row.size()) + " fields; Frame#, Time and X Y Z of "
                  + std::to_string(nMarkers) + " markers are " + std::to_string(2 + 3 * nMarkers), line);
         }
-        if (f == 0) m.firstFrame = static_cast<int>(parseNumber(row[0], name, line, "Frame#"));
+        if (f == 0)
+        {
+            const auto first = wholeNumberAsInt(parseNumber(row[0], name, line, "Frame#"));
+            if (!first) fail("Frame# must be a whole number, not " + row[0], line, "Frame#");
+            m.firstFrame = *first;
+        }
         for (int k = 0; k < nMarkers; ++k)
         {
             Vector3d x;
