@@ -4,6 +4,7 @@
 // segment (F . v_0 + M_0 . omega), as a real CFD run's would be.
 #pragma once
 
+#include "chainModel.hpp"
 #include "readKinematicsTables.hpp"
 #include "testHelpers.hpp"
 
@@ -72,6 +73,31 @@ inline void makeArmCase
         }
         writeText(c / "postProcessing/hydroLoads/0" / (std::string(segmentName(segs[k])) + ".dat"), os.str());
     }
+}
+
+//- Newton's law for the whole arm at frame i: the shoulder force that makes
+//  sum of m a_C = F_S + sum (m g - rho V g + water force); rho = 0 on land, water forces if `water`.
+inline Eigen::Vector3d armShoulderForce
+(
+    const ChainModel& model,
+    const SegmentKinematics& K,
+    std::size_t i,
+    const Eigen::Vector3d& g,
+    double rho,
+    bool water
+)
+{
+    const Segment segs[3] = {Segment::hand, Segment::forearm, Segment::upperArm};
+    Eigen::Vector3d F = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k)
+    {
+        const ChainSegment& s = model.segment(k);
+        const SegmentMotion& m = K[segs[k]];
+        const Eigen::Vector4d cS(s.inertia.centreOfMass[0], s.inertia.centreOfMass[1], s.inertia.centreOfMass[2], 1);
+        F += s.inertia.mass * ((m.H(i) * (m.M[i] * cS)).head<3>() - g) + rho * s.volume * g;
+        if (water) F -= syntheticForce(k, K.time[i]);
+    }
+    return F;
 }
 
 //- Columns of a '#'-headed table by name, and its rows.

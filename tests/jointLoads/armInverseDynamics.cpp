@@ -33,7 +33,6 @@ TEST(inverseDynamicsApp, shoulderForceIsNewtonsLawForTheWholeArm)
     const ArmSettings settings = readArmSettings(c);
     const ChainModel model = armChainModel(settings, c, log);
     const SegmentKinematics K = readKinematicsTables(c / "constant/kinematics");
-    const Segment segs[3] = {Segment::hand, Segment::forearm, Segment::upperArm};
     const std::pair<std::string, Eigen::Vector3d> scenarios[] = {
         {"waterSupine", Eigen::Vector3d(-9.81, 0, 0)}, {"waterSitting", Eigen::Vector3d(0, -9.81, 0)},
         {"land", Eigen::Vector3d(0, -9.81, 0)}};
@@ -45,16 +44,7 @@ TEST(inverseDynamicsApp, shoulderForceIsNewtonsLawForTheWholeArm)
         double worst = 0;
         for (std::size_t i = 0; i < K.nFrames(); ++i)
         {
-            Eigen::Vector3d expected = Eigen::Vector3d::Zero();
-            for (int k = 0; k < 3; ++k)
-            {
-                const ChainSegment& s = model.segment(k);
-                const SegmentMotion& m = K[segs[k]];
-                const Eigen::Vector4d cS(s.inertia.centreOfMass[0], s.inertia.centreOfMass[1], s.inertia.centreOfMass[2], 1);
-                const Eigen::Vector3d aC = (m.H(i) * (m.M[i] * cS)).head<3>();
-                expected += s.inertia.mass * (aC - g);
-                if (water) expected += 1000 * s.volume * g - syntheticForce(k, K.time[i]);
-            }
+            const Eigen::Vector3d expected = armShoulderForce(model, K, i, g, water ? 1000 : 0, water);
             const Eigen::Vector3d F(t.rows[i][t.col("ics.force.x [N]")], t.rows[i][t.col("ics.force.y [N]")],
                                     t.rows[i][t.col("ics.force.z [N]")]);
             worst = std::max(worst, (F - expected).norm() / expected.norm());
@@ -79,23 +69,14 @@ TEST(inverseDynamicsApp, userScenariosAndStillWater)
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_FALSE(fs::exists(c / "postProcessing/inverseDynamics/land"));
     const NamedTable t = readNamedTable(c / "postProcessing/inverseDynamics/still/shoulder.dat");
-    // at rest the water only buoys: at t = 0 (elevation 10 deg, moving) check the vertical force
-    // against m a_C - m g + rho V g summed (no water wrench)
+    // still water (fluidLoads none): buoyancy and no water wrench; at t = 0.2 s the shoulder
+    // force is the sum of m a_C - m g + rho V g
     std::ostringstream log;
     const ArmSettings settings = readArmSettings(c);
     const ChainModel model = armChainModel(settings, c, log);
     const SegmentKinematics K = readKinematicsTables(c / "constant/kinematics");
-    const Segment segs[3] = {Segment::hand, Segment::forearm, Segment::upperArm};
-    const Eigen::Vector3d g(0, -9.81, 0);
-    Eigen::Vector3d expected = Eigen::Vector3d::Zero();
     const std::size_t i = 10;
-    for (int k = 0; k < 3; ++k)
-    {
-        const ChainSegment& s = model.segment(k);
-        const SegmentMotion& m = K[segs[k]];
-        const Eigen::Vector4d cS(s.inertia.centreOfMass[0], s.inertia.centreOfMass[1], s.inertia.centreOfMass[2], 1);
-        expected += s.inertia.mass * ((m.H(i) * (m.M[i] * cS)).head<3>() - g) + 1025 * s.volume * g;
-    }
+    const Eigen::Vector3d expected = armShoulderForce(model, K, i, Eigen::Vector3d(0, -9.81, 0), 1025, false);
     EXPECT_NEAR(t.rows[i][t.col("ics.force.y [N]")], expected[1], 1e-9 * expected.norm());
 }
 
