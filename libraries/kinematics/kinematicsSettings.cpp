@@ -29,7 +29,7 @@ KinematicsSettings readKinematicsSettings(const Dictionary& dict, const std::fil
 {
     KinematicsSettings s;
     s.dictFile = dict.where().file.empty() ? dict.name() : dict.where().file;
-    s.source = dict.getChoice("source", {"c3d", "tsv", "trc", "scaption"});
+    s.source = dict.getChoice("source", {"c3d", "tsv", "trc", "scaption", "sculling"});
     constexpr double deg = std::numbers::pi / 180;
 
     if (s.source == "scaption")
@@ -48,6 +48,41 @@ KinematicsSettings readKinematicsSettings(const Dictionary& dict, const std::fil
         {
             sc.lookupEntry("duration").fail("duration x rate gives fewer than 4 frames");
         }
+    }
+    else if (s.source == "sculling")
+    {
+        const Dictionary& sc = dict.subDict("sculling");
+        s.sculling.period = sc.getOrDefault<double>("period", s.sculling.period);
+        if (!(s.sculling.period > 0)) sc.lookupEntry("period").fail("The period must be positive (s)");
+        s.scullingDuration = sc.getOrDefault<double>("duration", s.sculling.period);
+        if (!(s.scullingDuration > 0)) sc.lookupEntry("duration").fail("The duration must be positive (s)");
+        s.scullingRate = sc.getOrDefault<double>("rate", 100);
+        if (!(s.scullingRate > 0)) sc.lookupEntry("rate").fail("The rate must be positive (Hz)");
+        if (s.scullingDuration * s.scullingRate < 3)
+        {
+            throw FatalIOError("duration x rate gives fewer than 4 frames", sc.where(), "duration");
+        }
+        auto series = [&](const char* name, AngleSeries& a)
+        {
+            const Dictionary* d = sc.findDict(name);
+            if (!d) return;
+            a.mean = d->getOrDefault<double>("mean", a.mean / deg) * deg;
+            if (const Entry* e = d->find("harmonics"))
+            {
+                const std::vector<double> v = e->get<std::vector<double>>();
+                if (v.size() % 3 != 0) e->fail("harmonics are (order amplitude phase) triples: found " + std::to_string(v.size()) + " numbers");
+                a.harmonics.clear();
+                for (std::size_t k = 0; k < v.size(); k += 3)
+                {
+                    if (!(v[k] > 0)) e->fail("a harmonic's order must be positive");
+                    a.harmonics.push_back({v[k], v[k + 1] * deg, v[k + 2] * deg});
+                }
+            }
+        };
+        series("elevation", s.sculling.elevation);
+        series("planeAngle", s.sculling.planeAngle);
+        series("axialRotation", s.sculling.axialRotation);
+        series("elbowFlexion", s.sculling.elbowFlexion);
     }
     else
     {
@@ -103,6 +138,25 @@ void KinematicsSettings::print(std::ostream& os) const
         os << "    scaption: elevation " << scaption.minElevation * deg << " to " << scaption.maxElevation * deg
            << " deg, plane " << scaption.planeAngle * deg << " deg from sagittal, period " << scaption.period
            << " s, duration " << scaptionDuration << " s at " << scaptionRate << " Hz\n";
+        os << "    skeleton: " << skeleton.source << '\n';
+        return;
+    }
+    if (source == "sculling")
+    {
+        auto series = [&](const char* name, const AngleSeries& a)
+        {
+            os << "    " << name << " " << a.mean * deg << " deg";
+            for (const Harmonic& h : a.harmonics)
+            {
+                os << " + " << h.amplitude * deg << " sin(" << h.order << " w t + " << h.phase * deg << " deg)";
+            }
+            os << '\n';
+        };
+        os << "    sculling: period " << sculling.period << " s, duration " << scullingDuration << " s at " << scullingRate << " Hz\n";
+        series("elevation", sculling.elevation);
+        series("planeAngle", sculling.planeAngle);
+        series("axialRotation", sculling.axialRotation);
+        series("elbowFlexion", sculling.elbowFlexion);
         os << "    skeleton: " << skeleton.source << '\n';
         return;
     }

@@ -1,6 +1,6 @@
 // The settings of processKinematics, from system/kinematicsDict (an OpenFOAM dictionary):
 //
-//     source      c3d;                 // c3d | tsv (Qualisys) | trc (OpenSim) | scaption
+//     source      c3d;                 // c3d | tsv (Qualisys) | trc (OpenSim) | scaption | sculling
 //     file        "markers/trial.c3d"; // marker file, relative to the case (not for scaption)
 //     allowTruncated no;               // c3d: read the complete frames of a truncated file
 //     labelMap                         // landmark -> label in the file; a landmark not listed
@@ -21,6 +21,14 @@
 //         minElevation 0;  maxElevation 120;  planeAngle 30;  period 4;  // s
 //         duration 8;      rate 100;    // s, Hz
 //     }
+//     sculling                         // source sculling only (scullingMotion.hpp); degrees
+//     {
+//         period 1.2;  duration 2.4;  rate 100;     // s, s, Hz
+//         elevation     { mean 80; harmonics (2 10 0); }    // (order amplitude phase) triples
+//         planeAngle    { mean 60; harmonics (1 40 0); }
+//         axialRotation { mean 0;  harmonics (1 29 90); }
+//         elbowFlexion  { mean 29; harmonics (1 15 0); }    // each optional: these defaults
+//     }
 //
 // Landmarks: IJ PX C7 T8 GH EL EM US RS M3 (the frames of segmentFrames.hpp; AC M5 FT are
 // accepted in the map and ignored). constant/skeleton (skeleton.hpp) gives the scaption's rest
@@ -31,6 +39,7 @@
 #include "dictionary.hpp"
 #include "readMarkerFile.hpp"
 #include "scaptionMotion.hpp"
+#include "scullingMotion.hpp"
 #include "skeleton.hpp"
 
 #include <filesystem>
@@ -45,7 +54,7 @@ namespace aqua
 struct KinematicsSettings
 {
     std::string dictFile;                   // for messages
-    std::string source;                     // c3d | tsv | trc | scaption
+    std::string source;                     // c3d | tsv | trc | scaption | sculling
     MarkerFormat format = MarkerFormat::c3d;
     std::filesystem::path file;             // resolved against the case folder
     bool allowTruncated = false;
@@ -58,6 +67,9 @@ struct KinematicsSettings
     ScaptionParameters scaption;
     double scaptionDuration = 0;            // s
     double scaptionRate = 100;              // Hz
+    ScullingParameters sculling;
+    double scullingDuration = 0;            // s
+    double scullingRate = 100;              // Hz
     Skeleton skeleton;
 
     //- The file label of a landmark (its labelMap entry, else its own name).

@@ -58,4 +58,22 @@ MarkerData synthesizeMarkers
     return m;
 }
 
+Landmarks syntheticLandmarks(const Skeleton& sk)
+{
+    const std::array<Pose, nSegments> rest = restPoses(sk);
+    const Matrix3d Rt = rest[0].topLeftCorner<3, 3>(), Ru = rest[1].topLeftCorner<3, 3>(), Rf = rest[2].topLeftCorner<3, 3>();
+    Landmarks L;
+    L.IJ = sk.thoraxOrigin;
+    L.PX = L.IJ - 0.18 * Rt.col(1);
+    L.C7 = L.IJ - 0.12 * Rt.col(0) + 0.05 * Rt.col(1);
+    L.T8 = L.C7 - 0.18 * Rt.col(1);
+    L.GH = sk.shoulder;
+    L.EL = sk.elbow - 0.04 * Ru.col(2);
+    L.EM = sk.elbow + 0.04 * Ru.col(2);
+    L.US = sk.wrist + 0.01 * Rf.col(0);
+    L.RS = L.US + 0.05 * Rf.col(2);
+    L.M3 = sk.handEnd;
+    return L;
+}
+
 } // namespace aqua

@@ -13,6 +13,7 @@
 
 #include "markerData.hpp"
 #include "segmentFrames.hpp"
+#include "skeleton.hpp"
 
 #include <array>
 #include <functional>
@@ -38,6 +39,14 @@ struct SyntheticMarkerOptions
     std::vector<MarkerGap> gaps;
     std::string labelPrefix;            // e.g. "subject:"
 };
+
+//- Landmarks consistent with a skeleton's rest frames (restPoses()), for synthetic markers when
+//  no measured landmarks exist: IJ at the thorax origin, PX 0.18 m below it, C7 0.12 m behind
+//  and 0.05 m above it, T8 0.18 m below C7; GH at the shoulder; EL/EM at the elbow -+ 0.04 m
+//  along the upper arm's Z; US 0.01 m anterior of the wrist (so that a straight elbow still
+//  defines the upper arm's Z), RS 0.05 m from US along the forearm's Z; M3 at the hand end (m).
+//  Their segment frames (segmentFrames.hpp) are within 10 degrees and 0.01 m of restPoses().
+Landmarks syntheticLandmarks(const Skeleton& skeleton);
 
 //- `poses(t)`: the segment poses at t; `restPoses`: the poses in the rest pose of `rest`.
 MarkerData synthesizeMarkers

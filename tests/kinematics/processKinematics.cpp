@@ -128,7 +128,7 @@ TEST(processKinematics, badInputExitsWithAMessage)
     writeText(dir / "system/kinematicsDict", header + "source vicon;\n");
     CommandResult r = run(app + " -case " + dir.path().string());
     EXPECT_EQ(r.exitCode, 1);
-    EXPECT_NE(r.output.find("(c3d tsv trc scaption)"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("(c3d tsv trc scaption sculling)"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("kinematicsDict at line 2"), std::string::npos) << r.output;
 
     writeText(dir / "system/kinematicsDict", header + "source c3d;\nfile \"none.c3d\";\n");

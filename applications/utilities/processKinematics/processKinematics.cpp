@@ -14,6 +14,7 @@
 #include "kinematicsSettings.hpp"
 #include "markerKinematics.hpp"
 #include "readMarkerFile.hpp"
+#include "syntheticC3d.hpp"
 #include "writeKinematicsTables.hpp"
 
 #include <iostream>
@@ -26,11 +27,17 @@ int main(int argc, char* argv[])
         (
             "processKinematics",
             "Writes constant/kinematics/ (segment poses, joint angles, velocities, accelerations) from the markers "
-            "or the analytic motion of system/kinematicsDict: source c3d|tsv|trc|scaption; file; labelMap { IJ "
+            "or the analytic motion of system/kinematicsDict: source c3d|tsv|trc|scaption|sculling; file; labelMap { IJ "
             "\"label\"; ... }; maxGap (frames); filter { type butterworth|none; cutoff (Hz); }; glenohumeralCentre "
             "{ method sphereFit|marker; markers (EL EM); }; scaption { minElevation maxElevation planeAngle (deg) "
-            "period duration (s) rate (Hz) }."
+            "period duration (s) rate (Hz) }; sculling { period duration (s) rate (Hz) elevation|planeAngle|axialRotation|"
+            "elbowFlexion { mean (deg) harmonics (order amplitude phase ...) } }."
         );
+        args.addOption("writeSyntheticC3d", "file", "Write the markers of the analytic motion (source scaption or "
+                       "sculling; landmarks from constant/skeleton, synthesizeMarkers.hpp) as a C3D file at the motion's "
+                       "rate instead of the tables");
+        args.addOption("noise", "m", "With -writeSyntheticC3d: standard deviation of the marker noise (default 0)");
+        args.addOption("gaps", "L:first:n,...", "With -writeSyntheticC3d: gaps, e.g. EL:10:5,M3:100:20 (0-based frames)");
         if (!args.parse(argc, argv)) return 0;
         args.printBanner(std::cout);
 
@@ -41,12 +48,31 @@ int main(int argc, char* argv[])
         settings.print(std::cout);
         const auto outDir = args.caseDir() / "constant/kinematics";
 
+        if (args.found("writeSyntheticC3d"))
+        {
+            const aqua::SyntheticC3dRequest request
+            {
+                args.caseDir() / args.get<std::string>("writeSyntheticC3d"),
+                args.getOrDefault<double>("noise", 0.0),
+                args.getOrDefault<std::string>("gaps", "")
+            };
+            aqua::writeSyntheticC3d(settings, request, std::cout);
+            return 0;
+        }
+
         if (settings.source == "scaption")
         {
             const aqua::ScaptionMotion motion(settings.skeleton, settings.scaption);
             const auto kinematics = motion.sample(settings.scaptionRate, settings.scaptionDuration);
             aqua::writeKinematicsTables(outDir, kinematics, "analytic scaption (system/kinematicsDict)");
             std::cout << "Wrote " << kinematics.nFrames() << " frames of the analytic scaption to " << outDir.string() << '\n';
+        }
+        else if (settings.source == "sculling")
+        {
+            const aqua::ScullingMotion motion(settings.skeleton, settings.sculling);
+            const auto kinematics = motion.sample(settings.scullingRate, settings.scullingDuration);
+            aqua::writeKinematicsTables(outDir, kinematics, "analytic sculling (system/kinematicsDict)");
+            std::cout << "Wrote " << kinematics.nFrames() << " frames of the analytic sculling to " << outDir.string() << '\n';
         }
         else
         {
