@@ -8,6 +8,17 @@
 namespace aqua
 {
 
+Matrix3d humerusOntoDownward(const Skeleton& skeleton, const Vector3d& fallbackAxis)
+{
+    const Vector3d h = (skeleton.elbow - skeleton.shoulder).normalized();
+    const Vector3d down = -Vector3d::UnitY();
+    const Vector3d c = h.cross(down);
+    const double angle = std::atan2(c.norm(), h.dot(down));
+    if (c.norm() > 1e-12) return axisAngle(c.normalized(), angle);
+    if (angle > 1) return axisAngle(fallbackAxis, std::numbers::pi);     // humerus straight up
+    return Matrix3d::Identity();
+}
+
 ScaptionMotion::ScaptionMotion(const Skeleton& skeleton, const ScaptionParameters& parameters)
 :
     skeleton_(skeleton),
@@ -17,13 +28,7 @@ ScaptionMotion::ScaptionMotion(const Skeleton& skeleton, const ScaptionParameter
     AQUA_CHECK(p_.period > 0, "a positive period");
     const Vector3d d(std::cos(p_.planeAngle), 0, std::sin(p_.planeAngle));
     n_ = d.cross(Vector3d::UnitY()).normalized();
-    const Vector3d h = (skeleton.elbow - skeleton.shoulder).normalized();
-    const Vector3d down = -Vector3d::UnitY();
-    const Vector3d c = h.cross(down);
-    const double angle = std::atan2(c.norm(), h.dot(down));
-    if (c.norm() > 1e-12) Q0_ = axisAngle(c.normalized(), angle);
-    else if (angle > 1) Q0_ = axisAngle(n_, std::numbers::pi);     // humerus straight up
-    else Q0_ = Matrix3d::Identity();
+    Q0_ = humerusOntoDownward(skeleton, n_);
 }
 
 double ScaptionMotion::elevation(double t) const

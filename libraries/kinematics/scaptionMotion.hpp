@@ -31,6 +31,10 @@ struct ScaptionParameters
     double planeAngle = 0;              // rad, from the sagittal plane towards lateral
 };
 
+//- Q_0: the smallest rotation taking the rest humerus (shoulder -> elbow) onto -Y; a humerus
+//  pointing straight up turns by pi about `fallbackAxis` (unit). Shared by the analytic motions.
+Matrix3d humerusOntoDownward(const Skeleton& skeleton, const Vector3d& fallbackAxis);
+
 class ScaptionMotion
 {
 public:

@@ -1,6 +1,7 @@
 #include "scullingMotion.hpp"
 
 #include "error.hpp"
+#include "scaptionMotion.hpp"
 
 #include <cmath>
 #include <functional>
@@ -23,13 +24,7 @@ ScullingMotion::ScullingMotion(const Skeleton& skeleton, const ScullingParameter
     rest_(restPoses(skeleton))
 {
     AQUA_CHECK(p_.period > 0, "a positive period");
-    const Vector3d h = (skeleton.elbow - skeleton.shoulder).normalized();
-    const Vector3d down = -Vector3d::UnitY();
-    const Vector3d c = h.cross(down);
-    const double angle = std::atan2(c.norm(), h.dot(down));
-    if (c.norm() > 1e-12) Q0_ = axisAngle(c.normalized(), angle);
-    else if (angle > 1) Q0_ = axisAngle(Vector3d::UnitZ(), std::numbers::pi);
-    else Q0_ = Matrix3d::Identity();
+    Q0_ = humerusOntoDownward(skeleton, Vector3d::UnitZ());
     flexionAxis_ = rest_[static_cast<std::size_t>(Segment::upperArm)].block<3, 1>(0, 2);
 }
 
