@@ -3,6 +3,7 @@
 #include "dictionaryIO.hpp"
 #include "error.hpp"
 #include "textTable.hpp"
+#include "wholeNumber.hpp"
 
 #include <cmath>
 #include <limits>
@@ -89,7 +90,12 @@ MarkerData readQualisysTsv(const std::filesystem::path& file)
         {
             fail("More data rows than NO_OF_FRAMES " + std::to_string(nFrames), line, "NO_OF_FRAMES");
         }
-        if (first == 2 && frame == 0) m.firstFrame = static_cast<int>(parseNumber(f[0], name, line, "Frame"));
+        if (first == 2 && frame == 0)
+        {
+            const auto firstFrame = wholeNumberAsInt(parseNumber(f[0], name, line, "Frame"));
+            if (!firstFrame) fail("Frame must be a whole number, not " + f[0], line, "Frame");
+            m.firstFrame = *firstFrame;
+        }
         for (int k = 0; k < nMarkers; ++k)
         {
             Vector3d x;
