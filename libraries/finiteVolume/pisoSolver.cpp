@@ -151,9 +151,18 @@ PisoSolver::PisoSolver(Time& runTime, std::ostream& log, const MeshMotionFactori
 
     if (motion_)
     {
-        log_ << "Constructing face velocity Uf\n";
-        Uf_ = std::make_unique<SurfaceField<Vector>>("Uf", *mesh_, U_->dimensions());
-        Uf_->values = fvc::interpolate(*U_);
+        // written with the fields, as pimpleFoam does, so that a restart continues exactly
+        if (fs::exists(timeDir / "Uf", ec))
+        {
+            log_ << "Reading face velocity Uf\n";
+            Uf_ = std::make_unique<SurfaceField<Vector>>(SurfaceField<Vector>::read("Uf", *mesh_, timeDir));
+        }
+        else
+        {
+            log_ << "Constructing face velocity Uf\n";
+            Uf_ = std::make_unique<SurfaceField<Vector>>("Uf", *mesh_, U_->dimensions());
+            Uf_->values = fvc::interpolate(*U_);
+        }
     }
 
     // Reference level of p when no boundary fixes it (setRefCell)
@@ -571,7 +580,11 @@ void PisoSolver::write()
     U_->write(dir.path(), opts);
     p_->write(dir.path(), opts);
     phi_->write(dir.path(), opts);
-    if (motion_) writeMovedPoints(dir.path(), mesh_->polyMesh().points, opts);
+    if (motion_)
+    {
+        writeMovedPoints(dir.path(), mesh_->polyMesh().points, opts);
+        Uf_->write(dir.path(), opts);
+    }
     if (mesh_->schemes().ddt("ddt(U)") == DdtKind::backward && U_->nOldTimes() > 0)
     {
         // The previous time level, for an exact restart (OpenFOAM writes U_0 and phi_0 too).

@@ -569,3 +569,50 @@ TEST(movingMesh, rotatingCavityMatchesPimpleFoamWithBackward)
     EXPECT_LT(p, 1e-8);
     std::cout << "rotating cavity, backward, t = 0.1, against pimpleFoam: relative L2 U " << U << ", p " << p << '\n';
 }
+
+TEST(movingMesh, aRestartContinuesAsTheUninterruptedRun)
+{
+    // The rotating cavity with Euler, written every 10 steps: 0 -> 0.1 in one go, and
+    // 0 -> 0.05, then startFrom latestTime to 0.1 (the mesh placed at 0.05, Uf read back).
+    const fs::path ref = fs::path(AQUA_TEST_DATA) / "finiteVolume/openfoamReference/rotatingCavity/Euler";
+    auto setControls = [](const fs::path& dir, const std::string& endTime)
+    {
+        std::string cd = test::readText(dir / "system/controlDict");
+        cd = std::regex_replace(cd, std::regex("\\nstartFrom +[^;]+;"), "\nstartFrom latestTime;");
+        cd = std::regex_replace(cd, std::regex("\\nendTime +[^;]+;"), "\nendTime " + endTime + ";");
+        cd = std::regex_replace(cd, std::regex("\\nwriteInterval +[^;]+;"), "\nwriteInterval 10;");
+        test::writeText(dir / "system/controlDict", cd);
+    };
+    auto makeCase = [&](const fs::path& dir, const std::string& endTime)
+    {
+        for (const char* d : {"0", "constant", "system"}) fs::copy(ref / d, dir / d, fs::copy_options::recursive);
+        fs::copy(fs::path(AQUA_TEST_DATA) / "mesh/openfoamReference/cavity/polyMesh", dir / "constant/polyMesh",
+                 fs::copy_options::recursive);
+        setControls(dir, endTime);
+    };
+    auto run = [](const fs::path& dir)
+    {
+        test::NullStream log;
+        Time runTime(dir, log);
+        PisoSolver solver(runTime, log);
+        solver.run();
+        return runTime.startTime();
+    };
+    TempDir whole, parts;
+    makeCase(whole.path(), "0.1");
+    makeCase(parts.path(), "0.05");
+    run(whole.path());
+    run(parts.path());
+    ASSERT_TRUE(fs::exists(parts / "0.05/Uf"));
+    ASSERT_TRUE(fs::exists(parts / "0.05/polyMesh/points"));
+    setControls(parts.path(), "0.1");
+    EXPECT_NEAR(run(parts.path()), 0.05, 1e-12);
+    const auto U1 = FieldFile::read(whole / "0.1/U").internalField<Vector>(400);
+    const auto U2 = FieldFile::read(parts / "0.1/U").internalField<Vector>(400);
+    const auto p1 = FieldFile::read(whole / "0.1/p").internalField<double>(400);
+    const auto p2 = FieldFile::read(parts / "0.1/p").internalField<double>(400);
+    EXPECT_LT(relativeL2(U2, U1), 1e-12);
+    EXPECT_LT(relativeL2(p2, p1), 1e-10);
+    std::cout << "restart at 0.05 of the rotating cavity: relative L2 at 0.1: U " << relativeL2(U2, U1)
+              << ", p " << relativeL2(p2, p1) << '\n';
+}
