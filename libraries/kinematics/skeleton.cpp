@@ -1,6 +1,7 @@
 #include "skeleton.hpp"
 
 #include "error.hpp"
+#include "kinematicsSettings.hpp"
 
 namespace aqua
 {
@@ -64,11 +65,98 @@ Skeleton readSkeleton(const Dictionary& dict)
     s.elbow = centre("elbow");
     s.wrist = centre("wrist");
     s.handEnd = centre("handEnd");
+
+    if (const Dictionary* segments = dict.findDict("segments"))
+    {
+        std::array<Pose, nSegments> M;
+        const char* parents[nSegments] = {"none", "thorax", "upperArm", "forearm"};
+        for (int i = 0; i < nSegments; ++i)
+        {
+            const std::string name = segmentName(allSegments[i]);
+            const Dictionary& seg = segments->subDict(name);
+            const Entry& parent = seg.lookupEntry("parent");
+            if (parent.get<std::string>() != parents[i])
+            {
+                parent.fail("The parent of " + name + " must be " + parents[i], {parents[i]});
+            }
+            const Entry& axesEntry = seg.lookupEntry("axes");
+            const std::vector<Vector> axes = axesEntry.get<std::vector<Vector>>();
+            if (axes.size() != 3) axesEntry.fail("Expected three axes (X Y Z) for segment " + name);
+            Matrix3d R;
+            for (int k = 0; k < 3; ++k) R.col(k) = toEigen(axes[k]);
+            if (!((R.transpose() * R - Matrix3d::Identity()).norm() < 1e-6) || !(R.determinant() > 0))
+            {
+                axesEntry.fail("The axes of segment " + name + " are not orthonormal and right-handed");
+            }
+            M[i] = makePose(R, toEigen(seg.get<Vector>("origin")));
+        }
+        s.frames = M;
+    }
     return s;
+}
+
+Dictionary skeletonDictionary(const Skeleton& s)
+{
+    auto vec = [](const Vector3d& v) { return Vector{v.x(), v.y(), v.z()}; };
+    Dictionary d("skeleton");
+    d.set("thoraxOrigin", vec(s.thoraxOrigin));
+    Dictionary joints("joints");
+    const std::pair<const char*, const Vector3d*> centres[] =
+        {{"shoulder", &s.shoulder}, {"elbow", &s.elbow}, {"wrist", &s.wrist}, {"handEnd", &s.handEnd}};
+    for (const auto& [name, c] : centres)
+    {
+        Dictionary j(name);
+        j.set("centre", vec(*c));
+        joints.setSubDict(name, j);
+    }
+    d.setSubDict("joints", joints);
+    if (s.frames)
+    {
+        Dictionary segments("segments");
+        const char* parents[nSegments] = {"none", "thorax", "upperArm", "forearm"};
+        for (int i = 0; i < nSegments; ++i)
+        {
+            const Pose& M = (*s.frames)[i];
+            Dictionary seg(segmentName(allSegments[i]));
+            seg.set("parent", std::string(parents[i]));
+            seg.set("origin", vec(M.block<3, 1>(0, 3)));
+            TokenList axes{Token::punctuation('(')};
+            for (int k = 0; k < 3; ++k)
+            {
+                const TokenList a = toTokens(vec(M.block<3, 1>(0, k)));
+                axes.insert(axes.end(), a.begin(), a.end());
+            }
+            axes.push_back(Token::punctuation(')'));
+            seg.add(Entry("axes", axes, SourceLocation{}));
+            segments.setSubDict(segmentName(allSegments[i]), seg);
+        }
+        d.setSubDict("segments", segments);
+    }
+    return d;
+}
+
+std::map<std::string, Vector3d> readLandmarks(const Dictionary& dict)
+{
+    std::map<std::string, Vector3d> L;
+    for (const std::string& name : landmarkNames()) L[name] = toEigen(dict.get<Vector>(name));
+    return L;
+}
+
+Landmarks frameLandmarks(const std::map<std::string, Vector3d>& L)
+{
+    auto at = [&](const char* name)
+    {
+        const auto it = L.find(name);
+        AQUA_CHECK(it != L.end(), std::string("landmark ") + name + " missing");
+        return it->second;
+    };
+    return Landmarks{at("IJ"), at("PX"), at("C7"), at("T8"), at("GH"), at("EL"), at("EM"),
+                     at("US"), at("RS"), at("M3")};
 }
 
 std::array<Pose, nSegments> restPoses(const Skeleton& s)
 {
+    if (s.frames) return *s.frames;
     std::array<Pose, nSegments> M;
     M[0] = makePose(Matrix3d::Identity(), s.thoraxOrigin);
 

@@ -22,14 +22,24 @@
 //              perpendicular to Y, X = Y x Z;
 //   hand       origin handEnd (standing in for M3), Y = unit(wrist - handEnd), Z = the
 //              forearm's Z made perpendicular to Y, X = Y x Z.
-// A missing entry is a FatalIOError naming the file and keyword.
+// The optional `segments` block (doc/caseFiles.md) gives the frames themselves, computed by
+// makeMannequin from the landmarks exactly as METHOD.md section 1 says:
+//     segments { thorax { parent none; origin (x y z); axes ((Xx Xy Xz) (Yx Yy Yz) (Zx Zy Zz)); } ... }
+// and then restPoses() returns those. A missing entry is a FatalIOError naming the file and
+// keyword; axes that are not orthonormal and right-handed (to 1e-6) are refused too.
+//
+// constant/landmarks: `IJ (x y z); PX (...); ...` for the 13 landmarks of METHOD.md section 1
+// (IJ PX C7 T8 AC GH EL EM US RS M3 M5 FT), m, rest pose; readLandmarks() reads it.
 #pragma once
 
 #include "dictionary.hpp"
 #include "segmentFrames.hpp"
 
 #include <array>
+#include <map>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace aqua
 {
@@ -42,6 +52,8 @@ struct Skeleton
     Vector3d elbow;             // m
     Vector3d wrist;             // m
     Vector3d handEnd;           // m
+    //- Rest-pose frames from the `segments` block, indexed by Segment; absent: from the joints.
+    std::optional<std::array<Pose, nSegments>> frames;
 };
 
 //- An adult's right arm hanging at the side (the dimensions of the example above).
@@ -52,5 +64,16 @@ Skeleton readSkeleton(const Dictionary& dict);
 
 //- The rest-pose segment frames, indexed by Segment.
 std::array<Pose, nSegments> restPoses(const Skeleton& skeleton);
+
+//- The entries of constant/skeleton for `skeleton` (joints as `name { centre (...); }`, and
+//  the segments block when it has frames).
+Dictionary skeletonDictionary(const Skeleton& skeleton);
+
+//- Read constant/landmarks: every name of landmarkNames() (kinematicsSettings.hpp) must be there (FatalIOError naming
+//  the file and the missing keyword).
+std::map<std::string, Vector3d> readLandmarks(const Dictionary& dict);
+
+//- The landmarks the segment frames need, from a map with every name of landmarkNames().
+Landmarks frameLandmarks(const std::map<std::string, Vector3d>& landmarks);
 
 } // namespace aqua

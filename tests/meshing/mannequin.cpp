@@ -1,0 +1,153 @@
+// makeMannequin's body: closed, manifold, outward, of plausible size; landmarks on the skin;
+// segment frames as METHOD.md defines them; the files read back.
+#include "bodySegments.hpp"
+#include "dictionaryIO.hpp"
+#include "mannequin.hpp"
+#include "kinematicsSettings.hpp"
+#include "meshImplicitSurface.hpp"
+#include "testHelpers.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace aqua;
+
+namespace
+{
+
+const TriSurface& coarseBody(const Mannequin& m)
+{
+    static const TriSurface body = meshImplicitSurface(
+        ImplicitSurface{[&](const Vector& x) { return m.value(x); }, m.inside(), m.boundingRadius()}, 6000);
+    return body;
+}
+
+const Mannequin& defaultMannequin()
+{
+    static const Mannequin m{MannequinParameters{}};
+    return m;
+}
+
+} // namespace
+
+TEST(Mannequin, watertightManifoldOutward)
+{
+    const TriSurface& body = coarseBody(defaultMannequin());
+    const SurfaceTopology t = surfaceTopology(body);
+    EXPECT_TRUE(t.closedManifoldOriented()) << t.nBoundaryEdges << " boundary, " << t.nNonManifoldEdges
+                                            << " non-manifold, " << t.nMisorientedEdges << " misoriented";
+    EXPECT_EQ(t.nComponents, 1);
+    EXPECT_GT(volumeIntegrals(body).volume, 0);
+    EXPECT_GT(body.triangles.size(), 4000u);
+    EXPECT_LT(body.triangles.size(), 9000u);
+    // Every point on the implicit surface (to the mesher's accuracy).
+    double worst = 0;
+    for (const Vector& p : body.points) worst = std::max(worst, std::abs(defaultMannequin().value(p)));
+    EXPECT_LT(worst, 1e-4);
+}
+
+TEST(Mannequin, plausibleSizeAndSegments)
+{
+    const Mannequin& m = defaultMannequin();
+    const TriSurface& body = coarseBody(m);
+    const BodySegments seg(body, segmentChain(m.skeleton()));
+    // Trunk to the pelvis with neck stub and one arm of a 75 kg man: a few tens of litres.
+    EXPECT_GT(seg.body().volume, 0.025);
+    EXPECT_LT(seg.body().volume, 0.06);
+    // Arm segments: upper arm ~1.5-2.5 L, forearm ~0.8-1.5 L, hand ~0.2-0.6 L (Winter's mass
+    // fractions 2.8 %, 1.6 %, 0.6 % of 75 kg at ~1.1 kg/L).
+    EXPECT_GT(seg.segments()[1].volume, 1.2e-3);
+    EXPECT_LT(seg.segments()[1].volume, 2.8e-3);
+    EXPECT_GT(seg.segments()[2].volume, 0.6e-3);
+    EXPECT_LT(seg.segments()[2].volume, 1.6e-3);
+    EXPECT_GT(seg.segments()[3].volume, 0.15e-3);
+    EXPECT_LT(seg.segments()[3].volume, 0.7e-3);
+    double sum = 0;
+    for (const auto& v : seg.segments()) sum += v.volume;
+    EXPECT_NEAR(sum, seg.body().volume, 1e-12);
+    // The hand's centre of buoyancy lies between the wrist and the fingertip.
+    const Vector c = seg.segments()[3].centre();
+    const Vector w{m.skeleton().wrist.x(), m.skeleton().wrist.y(), m.skeleton().wrist.z()};
+    const Vector f{m.skeleton().handEnd.x(), m.skeleton().handEnd.y(), m.skeleton().handEnd.z()};
+    const double s = dot(c - w, f - w) / magSqr(f - w);
+    EXPECT_GT(s, 0.2);
+    EXPECT_LT(s, 0.7);
+}
+
+TEST(Mannequin, landmarksOnTheSkinAndFramesAsMethodSays)
+{
+    const Mannequin& m = defaultMannequin();
+    for (const std::string& name : landmarkNames())
+    {
+        ASSERT_TRUE(m.landmarks().count(name)) << name;
+        if (name != "GH") { EXPECT_NEAR(m.value(m.landmarks().at(name)), 0, 1e-9) << name; }
+    }
+    EXPECT_LT(m.value(m.landmarks().at("GH")), 0);
+    // Anthropometry: fingertip to glenohumeral centre = upper arm + forearm + hand
+    // (0.186 + 0.146 + 0.108) H, within the skin's offsets.
+    const Vector gh = m.landmarks().at("GH"), ft = m.landmarks().at("FT");
+    EXPECT_NEAR(mag(ft - gh), 0.44 * 1.8, 0.03);
+    // Rest pose: the humerus at 90 deg elevation in the plane 30 deg from sagittal.
+    const Vector3d u = (m.skeleton().elbow - m.skeleton().shoulder).normalized();
+    EXPECT_NEAR(u.y(), 0, 1e-3);
+    EXPECT_NEAR(std::atan2(u.z(), u.x()) * 180 / M_PI, 30, 1);
+    // Frames: orthonormal, right-handed, thorax upright facing +X.
+    ASSERT_TRUE(m.skeleton().frames.has_value());
+    for (const Pose& M : *m.skeleton().frames)
+    {
+        const Matrix3d R = M.block<3, 3>(0, 0);
+        EXPECT_LT((R.transpose() * R - Matrix3d::Identity()).norm(), 1e-9);
+        EXPECT_NEAR(R.determinant(), 1, 1e-9);
+    }
+    const Matrix3d Rt = (*m.skeleton().frames)[0].block<3, 3>(0, 0);
+    EXPECT_GT(Rt(1, 1), 0.95);      // thorax Y up
+    EXPECT_GT(Rt(0, 0), 0.95);      // thorax X anterior
+}
+
+TEST(Mannequin, femaleAndLighterAreSmaller)
+{
+    MannequinParameters p;
+    p.height = 1.65;
+    p.mass = 58;
+    p.female = true;
+    const Mannequin small(p);
+    const Mannequin& big = defaultMannequin();
+    const Vector probe = big.inside() + Vector{0, 0, 0.16};   // just inside the man's chest wall
+    EXPECT_LT(big.value(probe), 0);
+    EXPECT_GT(small.value(probe * (1.65 / 1.8)), big.value(probe));
+}
+
+TEST(Mannequin, filesReadBackAndOldSkeletonsStillRead)
+{
+    test::TempDir dir;
+    const Mannequin& m = defaultMannequin();
+    writeMannequinFiles(dir.path(), m, coarseBody(m));
+    const Skeleton sk = readSkeleton(readDictionary(dir / "constant/skeleton"));
+    ASSERT_TRUE(sk.frames.has_value());
+    for (int s = 0; s < nSegments; ++s)
+    {
+        EXPECT_LT(((*sk.frames)[s] - (*m.skeleton().frames)[s]).norm(), 1e-8) << s;
+        EXPECT_LT((restPoses(sk)[s] - (*m.skeleton().frames)[s]).norm(), 1e-8) << s;
+    }
+    EXPECT_LT((sk.elbow - m.skeleton().elbow).norm(), 1e-9);
+    const auto L = readLandmarks(readDictionary(dir / "constant/landmarks"));
+    EXPECT_EQ(L.size(), 13u);
+    EXPECT_LT((L.at("FT") - sk.handEnd).norm(), 1e-9);
+
+    // A skeleton without the segments block (the older format) reads, frames from joints.
+    test::writeText(dir / "old", "thoraxOrigin (0 1.45 0);\njoints { shoulder (0 1.40 0.18); elbow (0 1.10 0.18);"
+                                 " wrist (0 0.85 0.18); handEnd (0 0.66 0.18); }\n");
+    const Skeleton old = readSkeleton(readDictionary(dir / "old"));
+    EXPECT_FALSE(old.frames.has_value());
+    EXPECT_NEAR(restPoses(old)[1](1, 3), 1.40, 1e-12);
+    // A missing landmark is a FatalIOError naming it.
+    test::writeText(dir / "badLandmarks", "IJ (0 0 0);\n");
+    try
+    {
+        readLandmarks(readDictionary(dir / "badLandmarks"));
+        FAIL() << "no error";
+    }
+    catch (const FatalIOError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("PX"), std::string::npos) << e.what();
+    }
+}
