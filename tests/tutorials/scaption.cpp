@@ -1,0 +1,132 @@
+// The swimming tutorial end to end on its tiny case (tutorials/swimming/scaption, Allrun -tiny:
+// about 8,500 cells, 40 solver steps over two cycles, kinematics at 1000 Hz): every step runs
+// and writes what the next one reads; the solver's loads tables hold one row per step at the
+// step's time; on land the shoulder's positive work over the analysed cycle is the arm's
+// potential-energy rise m g dh between the lowest and the highest elevation (constant angular
+// speed: the kinetic energy is the same at both; the sampled reversal costs about 2 h / T =
+// 0.5 % with h = 1 ms, T = 0.4 s); the power balance closes on land.
+#include "armInverseDynamics.hpp"
+#include "dictionaryIO.hpp"
+#include "jointLoads/armCase.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace aqua;
+using namespace aqua::test;
+namespace fs = std::filesystem;
+
+TEST(scaptionTutorial, tinyCaseEndToEnd)
+{
+    // The tutorial and etc/ (bashrc, which its Allrun sources, and the segment tables) in a fresh tree; the build's
+    // executables first on PATH.
+    TempDir dir;
+    const fs::path src = fs::path(AQUA_SOURCE_DIR);
+    const fs::path c = dir / "tutorials/swimming/scaption";
+    fs::create_directories(c.parent_path());
+    fs::copy(src / "etc", dir / "etc", fs::copy_options::recursive);   // bashrc, segmentParameters
+    fs::copy(src / "tutorials/swimming/scaption", c, fs::copy_options::recursive);    // Allrun cleans it first
+
+    const std::string path = std::string(AQUA_BIN_DIR) + ":" + (dir / "bin").string() + ":" + std::getenv("PATH");
+    const CommandResult r = run("cd " + c.string() + " && PATH='" + path + "' ./Allrun -tiny");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("Allrun: done"), std::string::npos) << r.output;
+
+    // every step's log ends with End
+    for (const char* app : {"makeMannequin", "scanToMesh", "computeSkinWeights", "processKinematics",
+                            "animateBoundary", "pisoFoamLike", "inverseDynamics", "jointWork"})
+    {
+        const fs::path log = c / ("log." + std::string(app));
+        ASSERT_TRUE(fs::exists(log)) << log;
+        EXPECT_NE(readText(log).find("\nEnd\n"), std::string::npos) << app;
+    }
+    EXPECT_NE(readText(c / "log.pisoFoamLike").find("Selecting dynamicFvMesh: skinnedMotion"), std::string::npos);
+
+    // what each step hands the next
+    for (const char* f : {"constant/triSurface/body.stl", "constant/landmarks", "constant/skeleton",
+                          "constant/polyMesh/points", "constant/polyMesh/boundary", "constant/segmentVolumes",
+                          "postProcessing/scanToMesh/report.dat", "constant/skinWeights",
+                          "constant/kinematics/poses.dat", "constant/kinematics/jointAngles.dat",
+                          "constant/motion/motionProperties", "constant/motion/transforms.dat",
+                          "postProcessing/animateBoundary/quality.dat",
+                          "postProcessing/animateBoundary/preview/body.vtk.series",
+                          "0.4/U", "0.4/p", "0.4/phi", "0.4/polyMesh/points", "0.8/U", "0.8/polyMesh/points",
+                          "postProcessing/jointWork/summary.dat"})
+    {
+        EXPECT_TRUE(fs::exists(c / f)) << f;
+    }
+    for (const char* s : {"waterSupine", "waterSitting", "land"})
+    {
+        for (const char* j : {"wrist", "elbow", "shoulder"})
+        {
+            EXPECT_TRUE(fs::exists(c / "postProcessing/inverseDynamics" / s / (std::string(j) + ".dat"))) << s << j;
+            EXPECT_TRUE(fs::exists(c / "postProcessing/inverseDynamics" / s / (std::string(j) + ".sto"))) << s << j;
+        }
+        for (const char* f : {"timeSeries.dat", "cycles.dat", "normalised.dat"})
+        {
+            EXPECT_TRUE(fs::exists(c / "postProcessing/jointWork" / s / f)) << s << f;
+        }
+    }
+
+    // the solver's loads: one row per step, at t = k deltaT, for every body patch
+    const Dictionary control = readDictionary(c / "system/controlDict", c);
+    const double deltaT = control.get<double>("deltaT");
+    const double endTime = control.get<double>("endTime");
+    const long nSteps = std::lround(endTime / deltaT);
+    ASSERT_GT(nSteps, 10);
+    for (const char* patch : {"thorax", "upperArm", "forearm", "hand", "body"})
+    {
+        const NamedTable t = readNamedTable(c / "postProcessing/hydroLoads/0" / (std::string(patch) + ".dat"));
+        ASSERT_EQ(long(t.rows.size()), nSteps) << patch;
+        const std::size_t it = t.col("time [s]"), fx = t.col("force.x [N]");
+        for (long k = 0; k < nSteps; ++k)
+        {
+            EXPECT_NEAR(t.rows[std::size_t(k)][it], double(k + 1) * deltaT, 1e-9) << patch << " row " << k;
+            EXPECT_TRUE(std::isfinite(t.rows[std::size_t(k)][fx])) << patch << " row " << k;
+        }
+    }
+
+    // land: the shoulder's W+ over the analysed cycle [T, 2T] against m g dh of the arm between
+    // the lowest (t = T) and the highest (t = 3T/2) elevation
+    const Dictionary kin = readDictionary(c / "system/kinematicsDict", c);
+    const double T = kin.subDict("scaption").get<double>("period");
+    const double rate = kin.subDict("scaption").get<double>("rate");
+    std::ostringstream log;
+    const ArmSettings settings = readArmSettings(c);
+    const ChainModel model = armChainModel(settings, c, log);
+    const SegmentKinematics K = readKinematicsTables(c / "constant/kinematics");
+    const Segment segs[3] = {Segment::hand, Segment::forearm, Segment::upperArm};
+    const std::size_t lowest = std::size_t(std::lround(T * rate)), highest = std::size_t(std::lround(1.5 * T * rate));
+    double mgdh = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+        const ChainSegment& s = model.segment(k);
+        const Eigen::Vector4d cS(s.inertia.centreOfMass[0], s.inertia.centreOfMass[1], s.inertia.centreOfMass[2], 1);
+        mgdh += s.inertia.mass * 9.81 * ((K[segs[k]].M[highest] * cS)[1] - (K[segs[k]].M[lowest] * cS)[1]);
+    }
+    ASSERT_GT(mgdh, 1.0);       // J: about 0.1 m of rise of 3.5 kg
+    const fs::path summary = c / "postProcessing/jointWork/summary.dat";
+    const double Wland = summaryValue(summary, "land", "Wpos", "shoulder") * settings.bodyMass;
+    EXPECT_NEAR(Wland, mgdh, 0.01 * mgdh);
+    std::cout << "land shoulder W+ " << Wland << " J, m g dh " << mgdh << " J\n";
+    EXPECT_LT(summaryValue(summary, "land", "balanceResidual", "arm"), 1e-6);
+
+    // one complete cycle analysed (the first, from rest, is not complete in the loads)
+    const NamedTable cycles = readNamedTable(c / "postProcessing/jointWork/land/cycles.dat");
+    ASSERT_EQ(cycles.rows.size(), 1u);
+    EXPECT_NEAR(cycles.rows[0][cycles.col("start [s]")], T, 1e-9);
+
+    // the water does work on the arm's way up and down: more shoulder work than on land
+    EXPECT_GT(summaryValue(summary, "waterSitting", "Wpos", "shoulder") * settings.bodyMass, Wland);
+
+    // Allclean restores the committed case
+    ASSERT_EQ(run("cd " + c.string() + " && ./Allclean").exitCode, 0);
+    for (const char* f : {"0", "0.4", "postProcessing", "constant/polyMesh", "constant/kinematics", "log.pisoFoamLike",
+                          "system/runSettings", "system/meshResolution"})
+    {
+        EXPECT_FALSE(fs::exists(c / f)) << f;
+    }
+    EXPECT_TRUE(fs::exists(c / "0.orig/U"));
+    EXPECT_TRUE(fs::exists(c / "system/controlDict"));
+}
