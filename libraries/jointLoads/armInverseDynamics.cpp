@@ -20,14 +20,30 @@ namespace fs = std::filesystem;
 namespace
 {
 
-//- "volume 0.0321;" or "volume 0.0321 [m^3];" (m^3)
+//- "volume 0.0321;", "volume 0.0321 [m^3];" or, as scanToMesh writes it (doc/caseFiles.md),
+//  the dimensioned "volume [0 3 0 0 0 0 0] 0.0321;" (m^3)
 double volumeEntry(const Dictionary& d)
 {
     const Entry& e = d.lookupEntry("volume");
     const TokenList& t = e.tokens();
-    if (t.empty() || !t[0].isNumber()) e.fail("volume must be a number (m^3), e.g. \"volume 0.0321 [m^3];\"");
-    if (t.size() > 1 && !t[1].isPunct('[')) e.fail("volume: one number (m^3), optionally followed by [m^3]");
-    const double v = t[0].number();
+    double v = 0;
+    if (!t.empty() && t[0].isPunct('['))
+    {
+        const Dimensioned<double> dv = e.get<Dimensioned<double>>();
+        DimensionSet volume;
+        volume.exponents[1] = 3;
+        if (!(dv.dimensions == volume))
+        {
+            e.fail("volume has dimensions " + dv.dimensions.str() + ", expected " + volume.str() + " (m^3)");
+        }
+        v = dv.value;
+    }
+    else
+    {
+        if (t.empty() || !t[0].isNumber()) e.fail("volume must be a number (m^3), e.g. \"volume 0.0321 [m^3];\"");
+        if (t.size() > 1 && !t[1].isPunct('[')) e.fail("volume: one number (m^3), optionally followed by [m^3]");
+        v = t[0].number();
+    }
     if (!(v >= 0)) e.fail("volume must not be negative (m^3)");
     return v;
 }

@@ -133,7 +133,10 @@ JointWorkSettings readJointWorkSettings(const fs::path& caseDir, const std::vect
                                              {"period", "analytic", "times", "marker"});
             }
             period = k.subDict("scaption").get<double>("period");
-            start = 0;
+            // the motion's cycles [k T, (k+1) T]: the first that starts inside the analysed
+            // frames (the solver's loads begin one step after t = 0, so a run's first cycle
+            // is never complete; it holds the start-up transient anyway)
+            start = period * std::ceil((time.front() - 1e-9 * period) / period);
         }
         const double tol = 1e-9 * (time.back() - time.front());
         cycles = cyclesFromPeriod(time.front() - tol, time.back() + tol, start, period);

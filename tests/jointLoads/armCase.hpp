@@ -51,7 +51,7 @@ inline void makeArmCase
     writeText(c / "constant/segmentVolumes", foamHeader("segmentVolumes") +
         "upperArm { volume 0.0018 [m^3]; centreOfBuoyancy (0.01 1.27 0.19); }\n"
         "forearm  { volume 0.0011; centreOfBuoyancy (0.0 0.98 0.18); }\n"
-        "hand     { volume 0.0004; centreOfBuoyancy (0 0.76 0.18); }\n"
+        "hand     { volume [0 3 0 0 0 0 0] 0.0004; centreOfBuoyancy (0 0.76 0.18); }\n"
         "body     { volume 0.07; centreOfBuoyancy (0 1 0); }\n");
     const SegmentKinematics K = readKinematicsTables(c / "constant/kinematics");
     const Segment segs[3] = {Segment::hand, Segment::forearm, Segment::upperArm};
@@ -132,6 +132,26 @@ inline NamedTable readNamedTable(const std::filesystem::path& file)
     std::string c;
     while (std::getline(hs, c, '\t')) t.columns.push_back(c);
     return t;
+}
+
+//- The mean of (scenario, quantity, joint) in jointWork's summary.dat (a failure if absent).
+inline double summaryValue(const std::filesystem::path& file, const std::string& scenario,
+                           const std::string& quantity, const std::string& joint)
+{
+    std::istringstream is(readText(file));
+    std::string line;
+    while (std::getline(is, line))
+    {
+        std::istringstream ls(line);
+        std::string s, q, j, mean;
+        std::getline(ls, s, '\t');
+        std::getline(ls, q, '\t');
+        std::getline(ls, j, '\t');
+        std::getline(ls, mean, '\t');
+        if (s == scenario && q == quantity && j == joint) return std::stod(mean);
+    }
+    ADD_FAILURE() << "no " << scenario << " " << quantity << " " << joint << " in " << file;
+    return NAN;
 }
 
 } // namespace aqua::test

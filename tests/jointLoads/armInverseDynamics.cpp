@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include <sstream>
 
 using namespace aqua;
@@ -107,6 +109,13 @@ TEST(inverseDynamicsApp, badInput)
     r = run(app + " -case " + c.string());
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.output.find("segmentVolumes"), std::string::npos) << r.output;
+
+    makeArmCase(c);
+    const std::string volumes = readText(c / "constant/segmentVolumes");
+    writeText(c / "constant/segmentVolumes", std::regex_replace(volumes, std::regex(R"(\[0 3 0 0 0 0 0\])"), "[0 2 0 0 0 0 0]"));
+    r = run(app + " -case " + c.string());
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.output.find("expected [0 3 0 0 0 0 0]"), std::string::npos) << r.output;
 
     makeArmCase(c);
     fs::remove(c / "postProcessing/hydroLoads/0/forearm.dat");

@@ -20,24 +20,6 @@ namespace
 
 const std::string app = std::string(AQUA_BIN_DIR) + "/jointWork";
 
-double summary(const fs::path& file, const std::string& scenario, const std::string& quantity, const std::string& joint)
-{
-    std::istringstream is(readText(file));
-    std::string line;
-    while (std::getline(is, line))
-    {
-        std::istringstream ls(line);
-        std::string s, q, j, mean;
-        std::getline(ls, s, '\t');
-        std::getline(ls, q, '\t');
-        std::getline(ls, j, '\t');
-        std::getline(ls, mean, '\t');
-        if (s == scenario && q == quantity && j == joint) return std::stod(mean);
-    }
-    ADD_FAILURE() << "no " << scenario << " " << quantity << " " << joint;
-    return 0;
-}
-
 } // namespace
 
 TEST(jointWorkApp, landScaptionWorkBalanceWrelAndImpulse)
@@ -67,22 +49,22 @@ TEST(jointWorkApp, landScaptionWorkBalanceWrelAndImpulse)
     }
     ASSERT_GT(mgdh, 5.0);
     const fs::path sum = c / "postProcessing/jointWork/summary.dat";
-    const double Wland = summary(sum, "land", "Wpos", "shoulder") * 70;
+    const double Wland = summaryValue(sum, "land", "Wpos", "shoulder") * 70;
     EXPECT_NEAR(Wland, mgdh, 0.01 * mgdh);
     std::cout << "land shoulder W+ " << Wland << " J, m g dh " << mgdh << " J\n";
-    EXPECT_EQ(summary(sum, "land", "Wpos", "elbow"), 0.0);      // rigid elbow: no power
+    EXPECT_EQ(summaryValue(sum, "land", "Wpos", "elbow"), 0.0);      // rigid elbow: no power
 
     for (const char* s : {"land", "waterSupine", "waterSitting"})
     {
-        EXPECT_LT(summary(sum, s, "balanceResidual", "arm"), 1e-6) << s;
+        EXPECT_LT(summaryValue(sum, s, "balanceResidual", "arm"), 1e-6) << s;
     }
-    const double Wwater = summary(sum, "waterSitting", "Wpos", "shoulder");
-    EXPECT_NEAR(summary(sum, "waterSitting", "Wrel", "shoulder"), 100 * Wwater * 70 / Wland, 1e-4 * (1 + Wwater));
+    const double Wwater = summaryValue(sum, "waterSitting", "Wpos", "shoulder");
+    EXPECT_NEAR(summaryValue(sum, "waterSitting", "Wrel", "shoulder"), 100 * Wwater * 70 / Wland, 1e-4 * (1 + Wwater));
 
     // impulse: 2 integral of the water's upward force, sum over the segments of (k+1)(0.5 + 0.2 cos pi t)
     // over an 8 s cycle = 2 * 6 * 0.5 * 8 = 48 N s; need (2 * 9.81 - 15) * 8 s
     const double need = (2 * 9.81 - 15) * 8;
-    EXPECT_NEAR(summary(sum, "waterSitting", "impulseGap", "arm"), 100 * (48 - need) / need, 0.05);
+    EXPECT_NEAR(summaryValue(sum, "waterSitting", "impulseGap", "arm"), 100 * (48 - need) / need, 0.05);
 
     const NamedTable cy = readNamedTable(c / "postProcessing/jointWork/land/cycles.dat");
     ASSERT_EQ(cy.rows.size(), 2u);
@@ -110,7 +92,7 @@ TEST(jointWorkApp, cycleMethodsAgree)
         writeText(c / "system/jointWorkDict", foamHeader("jointWorkDict") + "plots no;\ncycles { " + cycles + " }\n");
         const CommandResult r = run(app + " -case " + c.string());
         ASSERT_EQ(r.exitCode, 0) << r.output;
-        w.push_back(summary(c / "postProcessing/jointWork/summary.dat", "land", "Wneg", "shoulder"));
+        w.push_back(summaryValue(c / "postProcessing/jointWork/summary.dat", "land", "Wneg", "shoulder"));
         EXPECT_FALSE(fs::exists(c / "postProcessing/jointWork/land/power.png"));
     }
     EXPECT_EQ(w[0], w[1]);

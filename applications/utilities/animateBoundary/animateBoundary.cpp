@@ -54,7 +54,11 @@ int main(int argc, char* argv[])
         frames.source = settings.kinematics;
         aqua::writeMotionFrames(caseDir / "constant/motion", frames);
         std::cout << "Wrote " << (caseDir / "constant/motion").string() << '\n';
-        if (args.found("noCheck")) return 0;
+        if (args.found("noCheck"))
+        {
+            std::cout << "\nEnd\n";
+            return 0;
+        }
 
         const aqua::SkinnedMotion motion(mesh.points, std::move(weights), frames);
         const auto outDir = caseDir / "postProcessing/animateBoundary";
@@ -67,6 +71,7 @@ int main(int argc, char* argv[])
         }
         aqua::writeBodyPreview(mesh, bodyPatches, motion, settings.previewRate, outDir / "preview", std::cout);
         aqua::checkMotionQuality(mesh, motion, settings, outDir, std::cout);
+        std::cout << "\nEnd\n";
         return 0;
     });
 }

@@ -43,7 +43,7 @@ int main(int argc, char* argv[])
         const aqua::SkinWeights weights = aqua::computeSkinWeights(mesh, skeleton, settings, std::cout);
         aqua::writeSkinWeights(caseDir / "constant/skinWeights", weights);
         std::cout << "Wrote " << (caseDir / "constant/skinWeights").string() << " (" << weights.nPoints() << " points, "
-                  << weights.nInfluences() << " influences) in " << timer.elapsed() << " s\n";
+                  << weights.nInfluences() << " influences) in " << timer.elapsed() << " s\n\nEnd\n";
         return 0;
     });
 }
