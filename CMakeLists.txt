@@ -39,6 +39,29 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${AQUA_BIN_DIR})
 # The etc/ folder that #includeEtc reads; applications find it relative to bin/ at run time too.
 set(AQUA_ETC_DIR ${CMAKE_SOURCE_DIR}/etc)
 
+# CGAL's meshing and repair code takes minutes per translation unit to compile. A sanitizer
+# build can link those objects from a Release build of the same tree instead of compiling them
+# again (-DAQUA_CGAL_OBJECTS_FROM=<release build folder>; ./Allwmake -sanitize does this when
+# build/ exists). Those few files are then not instrumented; everything else is.
+set(AQUA_CGAL_OBJECTS_FROM "" CACHE PATH "Release build folder whose CGAL objects a sanitizer build links")
+
+# aqua_cgal_sources(target source...): the target's translation units that include CGAL.
+function(aqua_cgal_sources target)
+  if(AQUA_CGAL_OBJECTS_FROM)
+    file(RELATIVE_PATH dir ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+    foreach(src ${ARGN})
+      set(obj ${AQUA_CGAL_OBJECTS_FROM}/${dir}/CMakeFiles/${target}.dir/${src}.o)
+      if(NOT EXISTS ${obj})
+        message(FATAL_ERROR "AQUA_CGAL_OBJECTS_FROM: ${obj} is missing; build the Release tree first")
+      endif()
+      set_source_files_properties(${obj} PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
+      target_sources(${target} PRIVATE ${obj})
+    endforeach()
+  else()
+    target_sources(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
+
 add_subdirectory(libraries)
 add_subdirectory(applications)
 

@@ -25,7 +25,7 @@ aqua_test_suite(coreTests
   core/time.cpp
 )
 
-set(AQUA_TEST_LIBS aquaMesh)
+set(AQUA_TEST_LIBS aquaMesh aquaMeshing aquaFiniteVolume aquaSkinning)
 aqua_test_suite(meshTests
   mesh/polyMesh.cpp
   core/badInput.cpp
@@ -39,6 +39,7 @@ aqua_test_suite(finiteVolumeTests
   finiteVolume/ghiaCavity.cpp
   finiteVolume/convergence.cpp
   finiteVolume/schemes.cpp
+  finiteVolume/movingMesh.cpp
 )
 find_package(Eigen3 REQUIRED NO_MODULE)
 target_link_libraries(finiteVolumeTests PRIVATE Eigen3::Eigen)
@@ -90,6 +91,7 @@ aqua_test_suite(kinematicsTests
   kinematics/readQualisysTsv.cpp
   kinematics/readTrc.cpp
   kinematics/scaptionMotion.cpp
+  kinematics/scullingMotion.cpp
   kinematics/segmentFrames.cpp
   kinematics/sphereFit.cpp
   kinematics/synthesizeMarkers.cpp
@@ -108,3 +110,48 @@ add_dependencies(reliabilityTests pisoFoamLike boxMesh)
 # Fuzz targets: replayed on their corpus plus mutations in the test suite; libFuzzer builds
 # with -DAQUA_FUZZ=ON (tests/fuzz/run).
 add_subdirectory(fuzz)
+
+set(AQUA_TEST_LIBS aquaLoads)
+aqua_test_suite(loadsTests
+  loads/hydroLoads.cpp
+)
+add_dependencies(loadsTests hydroLoads pisoFoamLike)
+
+set(AQUA_TEST_LIBS aquaSkinning)
+aqua_test_suite(skinningTests
+  skinning/animateBoundary.cpp
+  skinning/blend.cpp
+  skinning/boneWeights.cpp
+  skinning/computeSkinWeights.cpp
+  skinning/cotangentLaplacian.cpp
+  skinning/dualQuaternion.cpp
+  skinning/skinnedMotion.cpp
+)
+
+set(AQUA_TEST_LIBS aquaSurface)
+aqua_test_suite(surfaceTests
+  surface/massProperties.cpp
+  surface/repairSurface.cpp
+)
+
+set(AQUA_TEST_LIBS aquaMeshing)
+aqua_test_suite(meshingTests
+  meshing/mannequin.cpp
+  meshing/scanToMesh.cpp
+  meshing/scanToMesh2D.cpp
+)
+
+set(AQUA_TEST_LIBS aquaJointLoads)
+aqua_test_suite(jointLoadsTests
+  jointLoads/armInverseDynamics.cpp
+  jointLoads/jointWork.cpp
+)
+add_dependencies(jointLoadsTests processKinematics inverseDynamics jointWork)
+
+# The swimming tutorial end to end on its tiny case (Allrun -tiny)
+set(AQUA_TEST_LIBS aquaJointLoads)
+aqua_test_suite(tutorialTests
+  tutorials/scaption.cpp
+)
+add_dependencies(tutorialTests makeMannequin scanToMesh computeSkinWeights processKinematics animateBoundary
+                 pisoFoamLike inverseDynamics jointWork)

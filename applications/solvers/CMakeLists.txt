@@ -1,2 +1,2 @@
 add_executable(pisoFoamLike pisoFoamLike/pisoFoamLike.cpp)
-target_link_libraries(pisoFoamLike PRIVATE aquaLoads)
+target_link_libraries(pisoFoamLike PRIVATE aquaLoads aquaSkinning)

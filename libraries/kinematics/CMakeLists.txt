@@ -21,6 +21,8 @@ add_library(aquaKinematics
     readQualisysTsv.cpp
     readTrc.cpp
     scaptionMotion.cpp
+    scullingMotion.cpp
+    syntheticC3d.cpp
     segmentFrames.cpp
     segmentKinematics.cpp
     skeleton.cpp

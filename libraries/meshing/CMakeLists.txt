@@ -5,11 +5,9 @@ find_package(CGAL REQUIRED)
 
 add_library(aquaMeshing
     improveNonOrthogonality.cpp
-    meshImplicitSurface.cpp
     scanToMesh.cpp
     scanToMesh2D.cpp
-    tetMeshBoxMinusBody.cpp
-    triMesh2D.cpp
 )
+aqua_cgal_sources(aquaMeshing meshImplicitSurface.cpp tetMeshBoxMinusBody.cpp triMesh2D.cpp)
 target_include_directories(aquaMeshing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aquaMeshing PUBLIC aquaSurface aquaMesh PRIVATE CGAL::CGAL)

@@ -8,8 +8,8 @@ add_library(aquaSurface
     mannequin.cpp
     massProperties.cpp
     readSurface.cpp
-    repairSurface.cpp
     triSurface.cpp
 )
+aqua_cgal_sources(aquaSurface repairSurface.cpp)
 target_include_directories(aquaSurface PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aquaSurface PUBLIC aquaKinematics PRIVATE CGAL::CGAL assimp::assimp)

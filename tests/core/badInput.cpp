@@ -1,9 +1,13 @@
 // The catalogue of bad inputs (tests/badInput/catalogue, described in tests/badInput/README.md):
 // every malformed file is refused with an aqua::FatalIOError that names the file, the line and
 // the reason: never a crash, another kind of exception, or silence.
+#include "animateBoundary.hpp"
+#include "computeSkinWeights.hpp"
 #include "dictionaryIO.hpp"
 #include "fieldFile.hpp"
+#include "meshMotion.hpp"
 #include "polyMesh.hpp"
+#include "scanToMesh2D.hpp"
 #include "testHelpers.hpp"
 #include "time.hpp"
 
@@ -106,9 +110,10 @@ void parseCaseLine(const std::string& text, BadInputCase& c)
         }
         c.fieldSize = std::stoul(size);
     }
-    else if (kind != "dictionary" && kind != "controlDict" && kind != "polyMesh")
+    else if (kind != "dictionary" && kind != "controlDict" && kind != "polyMesh" && kind != "scanToMeshDict"
+          && kind != "dynamicMeshDict" && kind != "skinWeightsDict" && kind != "animateBoundaryDict")
     {
-        c.malformed = "unknown kind " + kind + " (dictionary controlDict polyMesh field:<type>:<size>)";
+        c.malformed = "unknown kind " + kind + " (dictionary controlDict polyMesh scanToMeshDict dynamicMeshDict skinWeightsDict animateBoundaryDict field:<type>:<size>)";
     }
 }
 
@@ -191,6 +196,26 @@ void readInput(const BadInputCase& c)
     else if (c.kind == "polyMesh")
     {
         PolyMesh::read(file.parent_path());
+    }
+    else if (c.kind == "scanToMeshDict")
+    {
+        const fs::path caseDir = file.parent_path().parent_path();
+        readScanToMeshInput(readDictionary(file, caseDir), caseDir);
+    }
+    else if (c.kind == "dynamicMeshDict")
+    {
+        // the mesh motion of a case with the 2x2x1 mesh of polyMesh/valid (cellZone "left")
+        PolyMesh mesh = PolyMesh::read(catalogueDir / "polyMesh/valid");
+        mesh.cellZones.push_back({"left", {0, 2}, {}});
+        readMeshMotion(file.parent_path().parent_path(), mesh);
+    }
+    else if (c.kind == "skinWeightsDict")
+    {
+        readSkinWeightSettings(readDictionary(file), PolyMesh::read(catalogueDir / "polyMesh/valid"));
+    }
+    else if (c.kind == "animateBoundaryDict")
+    {
+        readAnimateBoundarySettings(readDictionary(file));
     }
     else if (c.fieldType == "scalar")
     {
@@ -287,6 +312,9 @@ TEST(badInputCatalogue, validInputsRead)
     EXPECT_EQ(FieldFile::read(catalogueDir / "field/validVector").internalField<Vector>(4),
               std::vector<Vector>(4, Vector{0, 0, 0}));
 
+    readSkinWeightSettings(readDictionary(catalogueDir / "skinWeightsDict/valid/system/skinWeightsDict"), mesh);
+    readAnimateBoundarySettings(readDictionary(catalogueDir / "animateBoundaryDict/valid/system/animateBoundaryDict"));
+
     std::ostringstream log;
     const Time runTime(catalogueDir / "controlDict/valid", log);
     EXPECT_EQ(runTime.deltaT(), 0.005);
@@ -299,7 +327,8 @@ TEST(badInputCatalogue, listsEveryCase)
 {
     const auto cases = readCatalogue();
     EXPECT_GE(cases.size(), 25u);
-    for (const char* kind : {"dictionary", "controlDict", "polyMesh", "field"})
+    for (const char* kind : {"dictionary", "controlDict", "polyMesh", "field", "scanToMeshDict", "dynamicMeshDict",
+                             "skinWeightsDict", "animateBoundaryDict"})
     {
         for (const auto& entry : fs::directory_iterator(catalogueDir / kind))
         {

@@ -4,6 +4,8 @@
 // fvSolution with solvers and PISO; 0/U and 0/p) and writes time folders (U, p, phi) as
 // controlDict says. `startFrom latestTime` continues a stopped run. The forces, forceCoeffs
 // and patchProbes function objects of controlDict write their tables every step.
+// constant/dynamicMeshDict moves the mesh (doc/dynamicMeshDict.md): OpenFOAM's solidBody
+// motions, or skinnedMotion (constant/motion/ and constant/skinWeights, libraries/skinning).
 //
 // Sample runs:
 //     pisoFoamLike -case tutorials/validation/cavity
@@ -11,9 +13,51 @@
 #include "argList.hpp"
 #include "functionObjects.hpp"
 #include "pisoSolver.hpp"
+#include "skinnedMotion.hpp"
 
 #include <iostream>
 #include <malloc.h>
+
+namespace
+{
+
+//- dynamicFvMesh skinnedMotion: every point from the skinning library's SkinnedMotion.
+class SkinnedMeshMotion : public aqua::MeshMotion
+{
+public:
+    explicit SkinnedMeshMotion(aqua::SkinnedMotion motion) : motion_(std::move(motion)) {}
+    std::string description() const override
+    {
+        return "skinnedMotion of " + std::to_string(motion_.nPoints()) + " points, "
+             + std::to_string(motion_.nFrames()) + " frames from t = " + std::to_string(motion_.startTime())
+             + " to " + std::to_string(motion_.endTime()) + " s (constant/motion)";
+    }
+    void placePoints(double t, std::span<aqua::Vector> points) const override { motion_.placePoints(t, points); }
+
+private:
+    aqua::SkinnedMotion motion_;
+};
+
+std::unique_ptr<aqua::MeshMotion> makeSkinnedMotion
+(
+    const aqua::Dictionary& dict,
+    const std::filesystem::path& caseDir,
+    const aqua::PolyMesh& mesh
+)
+{
+    aqua::SkinnedMotion motion = aqua::SkinnedMotion::read(caseDir);
+    if (motion.nPoints() != mesh.points.size())
+    {
+        dict.lookupEntry("dynamicFvMesh").fail
+        (
+            "skinnedMotion places " + std::to_string(motion.nPoints()) + " points but constant/polyMesh has "
+          + std::to_string(mesh.points.size()) + ": rerun computeSkinWeights and animateBoundary on this mesh"
+        );
+    }
+    return std::make_unique<SkinnedMeshMotion>(std::move(motion));
+}
+
+} // namespace
 
 int main(int argc, char* argv[])
 {
@@ -35,7 +79,7 @@ int main(int argc, char* argv[])
         mallopt(M_TRIM_THRESHOLD, 1 << 30);
 
         aqua::Time runTime(args.caseDir(), std::cout);
-        aqua::PisoSolver solver(runTime, std::cout);
+        aqua::PisoSolver solver(runTime, std::cout, {{"skinnedMotion", makeSkinnedMotion}});
         aqua::FunctionObjectList functions(runTime.controlDict(), args.caseDir(), runTime.timeName(), solver.nu(), std::cout);
         solver.run([&] { functions.execute(runTime.value(), solver.U(), solver.p()); });
         return 0;
