@@ -7,6 +7,7 @@
 #include "settingsChecks.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <ostream>
 
@@ -42,7 +43,7 @@ std::vector<std::string> influenceNames()
 
 SkinWeightSettings readSkinWeightSettings(const Dictionary& dict, const PolyMesh& mesh)
 {
-    checkKeywords(dict, {"segmentPatches", "limitAngle", "blendRadius", "diffusion", "freePatches"});
+    checkKeywords(dict, {"segmentPatches", "limitAngle", "blendRadius", "diffusion", "freePatches", "volumeWeights"});
     SkinWeightSettings s;
     const std::vector<std::string> patches = patchNames(mesh);
     auto checkPatch = [&](const Entry& e, const std::string& name)
@@ -85,6 +86,37 @@ SkinWeightSettings readSkinWeightSettings(const Dictionary& dict, const PolyMesh
         s.freePatches = e->tokens().size() == 0 ? std::vector<std::string>{} : e->get<std::vector<std::string>>();
         for (const std::string& name : s.freePatches) checkPatch(*e, name);
     }
+    if (dict.found("volumeWeights"))
+    {
+        const Dictionary& v = dict.subDict("volumeWeights");
+        checkKeywords(v, {"method", "smoothingSweeps", "fixedInfluences"});
+        if (const Entry* e = v.find("method"))
+        {
+            const std::string name = e->get<std::string>();
+            if (name == "harmonic") s.volumeMethod = VolumeWeightMethod::harmonic;
+            else if (name == "distanceRatio") s.volumeMethod = VolumeWeightMethod::distanceRatio;
+            else e->fail("Unknown volume weight method \"" + name + "\"", volumeWeightMethodNames());
+        }
+        const double sweeps = boundedDouble(v, "smoothingSweeps", s.smoothingSweeps, 0, 10000, "");
+        if (sweeps != std::floor(sweeps)) v.find("smoothingSweeps")->fail("smoothingSweeps must be a whole number");
+        s.smoothingSweeps = static_cast<int>(sweeps);
+        if (const Entry* e = v.find("fixedInfluences"))
+        {
+            s.fixedInfluences = e->tokens().size() == 0 ? std::vector<std::string>{} : wordOrList(*e);
+            const std::vector<std::string> valid = influenceNames();
+            for (const std::string& name : s.fixedInfluences)
+            {
+                if (std::find(valid.begin(), valid.end(), name) == valid.end())
+                {
+                    e->fail("Unknown influence \"" + name + "\" in fixedInfluences", valid);
+                }
+            }
+            if (std::find(s.fixedInfluences.begin(), s.fixedInfluences.end(), "world") == s.fixedInfluences.end())
+            {
+                e->fail("fixedInfluences must contain world (the outer boundary does not move)", valid);
+            }
+        }
+    }
     return s;
 }
 
@@ -98,7 +130,13 @@ void SkinWeightSettings::print(std::ostream& os) const
     os << "    limitAngle " << bone.limitAngle / deg << " deg, blendRadius " << bone.blendRadius << " m\n"
        << "    diffusion " << (diffusionLength > 0 ? "length " + std::to_string(diffusionLength) + " m, "
                                 + std::to_string(diffusionSteps) + " step(s)" : std::string("off")) << '\n'
-       << "    freePatches " << wordListString(freePatches) << '\n';
+       << "    freePatches " << wordListString(freePatches) << '\n'
+       << "    volumeWeights " << volumeWeightMethodName(volumeMethod);
+    if (volumeMethod == VolumeWeightMethod::distanceRatio)
+    {
+        os << ", smoothingSweeps " << smoothingSweeps << ", fixedInfluences " << wordListString(fixedInfluences);
+    }
+    os << '\n';
 }
 
 SkinWeights computeSkinWeights
@@ -201,6 +239,18 @@ SkinWeights computeSkinWeights
     }
     log << "Outer boundary: " << nWorld << " points fixed to the world\n";
     harmonicWeights(mesh, fixed, m, W.w, log);
+    if (settings.volumeMethod == VolumeWeightMethod::distanceRatio)
+    {
+        std::vector<char> moving(m, 1);
+        for (std::size_t j = 0; j < m; ++j)
+        {
+            moving[j] = std::find(settings.fixedInfluences.begin(), settings.fixedInfluences.end(), W.influences[j])
+                        == settings.fixedInfluences.end();
+        }
+        log << "Volume weights: distance ratio, fixed influences " << wordListString(settings.fixedInfluences) << ", "
+            << settings.smoothingSweeps << " smoothing sweeps\n";
+        distanceRatioWeights(mesh, fixed, moving, settings.smoothingSweeps, W.w, log);
+    }
     return W;
 }
 

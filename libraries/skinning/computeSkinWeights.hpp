@@ -7,7 +7,12 @@
 //      (diffuseWeights.hpp, one CHOLMOD factorisation);
 //   3. all other points: harmonic extension (harmonicWeights.hpp), body points fixed to their
 //      skin weights, points of the other patches fixed to the world (weight 1 on influence 0),
-//      except those of `freePatches` (natural condition, e.g. a symmetry plane).
+//      except those of `freePatches` (natural condition, e.g. a symmetry plane);
+//   4. with volumeWeights' method distanceRatio (the default), the moving share of every
+//      other point becomes the smoothed distance ratio d_F / (d_F + d_M) to the moving body and
+//      the fixed surfaces, split in the harmonic proportions (distanceRatioWeights(),
+//      harmonicWeights.hpp). The fixed influences are `fixedInfluences` (default world and
+//      thorax), the moving ones the others (for an arm motion upperArm, forearm, hand).
 //
 // system/skinWeightsDict (every keyword optional):
 //
@@ -19,6 +24,12 @@
 //     blendRadius     0.12;               // m: weight 1 on the own segment beyond it from the joint
 //     diffusion       { length 0; steps 1; }   // m (0: off); implicit steps of h = length^2
 //     freePatches     ();                 // patches with the natural condition
+//     volumeWeights
+//     {
+//         method          distanceRatio;  // distanceRatio | harmonic
+//         smoothingSweeps 0;              // damped Jacobi sweeps of the distance ratio (0-10000)
+//         fixedInfluences (world thorax); // influences that do not move (world required)
+//     }
 //
 // A patch named in segmentPatches that the mesh lacks, a segment with no patch, an unknown
 // keyword in a sub-dictionary and values out of range are FatalIOErrors naming the file, line
@@ -27,6 +38,7 @@
 
 #include "boneWeights.hpp"
 #include "dictionary.hpp"
+#include "harmonicWeights.hpp"
 #include "polyMesh.hpp"
 #include "skinWeights.hpp"
 
@@ -45,6 +57,9 @@ struct SkinWeightSettings
     double diffusionLength = 0;         // m
     int diffusionSteps = 1;
     std::vector<std::string> freePatches;
+    VolumeWeightMethod volumeMethod = VolumeWeightMethod::distanceRatio;
+    int smoothingSweeps = 0;
+    std::vector<std::string> fixedInfluences{"world", "thorax"};
 
     void print(std::ostream& os) const;
 };

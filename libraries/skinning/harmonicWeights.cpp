@@ -8,7 +8,12 @@
 #include <Eigen/SparseCore>
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
 #include <ostream>
+#include <queue>
+#include <utility>
 
 namespace aqua
 {
@@ -109,6 +114,203 @@ void harmonicWeights
     }
     normaliseRows(weights, m);
     progress.report(1.0);
+}
+
+std::vector<double> edgeDistances
+(
+    const std::vector<Vector>& points,
+    const std::vector<std::array<label, 2>>& edges,
+    const std::vector<char>& source,
+    std::vector<label>* nearest
+)
+{
+    const std::size_t n = points.size();
+    AQUA_CHECK(source.size() == n, "one source flag per point");
+    // Compressed adjacency.
+    std::vector<std::size_t> start(n + 1, 0);
+    for (const auto& e : edges)
+    {
+        ++start[static_cast<std::size_t>(e[0]) + 1];
+        ++start[static_cast<std::size_t>(e[1]) + 1];
+    }
+    for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    std::vector<std::pair<std::size_t, double>> adj(start[n]);
+    for (const auto& e : edges)
+    {
+        const std::size_t a = static_cast<std::size_t>(e[0]), b = static_cast<std::size_t>(e[1]);
+        const double c = mag(points[a] - points[b]);
+        adj[fill[a]++] = {b, c};
+        adj[fill[b]++] = {a, c};
+    }
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> d(n, inf);
+    std::vector<label> from(n, -1);
+    using Item = std::pair<double, std::size_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (!source[i]) continue;
+        d[i] = 0;
+        from[i] = static_cast<label>(i);
+        queue.push({0.0, i});
+    }
+    while (!queue.empty())
+    {
+        const auto [di, i] = queue.top();
+        queue.pop();
+        if (di > d[i]) continue;
+        for (std::size_t k = start[i]; k < start[i + 1]; ++k)
+        {
+            const auto [j, c] = adj[k];
+            if (di + c < d[j])
+            {
+                d[j] = di + c;
+                from[j] = from[i];
+                queue.push({d[j], j});
+            }
+        }
+    }
+    if (nearest) *nearest = std::move(from);
+    return d;
+}
+
+std::string volumeWeightMethodName(VolumeWeightMethod method)
+{
+    return method == VolumeWeightMethod::harmonic ? "harmonic" : "distanceRatio";
+}
+
+std::vector<std::string> volumeWeightMethodNames()
+{
+    return {"distanceRatio", "harmonic"};
+}
+
+std::vector<double> distanceRatioWeights
+(
+    const PolyMesh& mesh,
+    const std::vector<char>& fixed,
+    const std::vector<char>& movingInfluence,
+    int sweeps,
+    std::vector<double>& weights,
+    std::ostream& log
+)
+{
+    const std::size_t n = mesh.points.size(), m = movingInfluence.size();
+    AQUA_CHECK(fixed.size() == n && weights.size() == n * m, "one fixed flag and weight row per point");
+    AQUA_CHECK(sweeps >= 0, "a non-negative number of smoothing sweeps");
+    Progress progress(log, "Distance-ratio volume weights", 2.0);
+    auto movingShare = [&](std::size_t i)
+    {
+        double s = 0;
+        for (std::size_t j = 0; j < m; ++j) if (movingInfluence[j]) s += weights[i * m + j];
+        return s;
+    };
+    std::vector<char> movingSource(n, 0), fixedSource(n, 0);
+    std::vector<double> A(n, 0.0);
+    std::size_t nMoving = 0, nFixed = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (!fixed[i]) continue;
+        A[i] = std::clamp(movingShare(i), 0.0, 1.0);
+        if (A[i] >= 0.5) { movingSource[i] = 1; ++nMoving; }
+        else { fixedSource[i] = 1; ++nFixed; }
+    }
+    log << "    sources: " << nMoving << " moving points, " << nFixed << " fixed points\n";
+    if (nMoving == 0) log << "    no moving source: the weights stay harmonic\n";
+    if (nMoving == 0) return A;
+
+    const auto edges = meshEdges(mesh);
+    std::vector<label> nearestMoving, nearestFixed;
+    const std::vector<double> dM = edgeDistances(mesh.points, edges, movingSource, &nearestMoving);
+    progress.report(0.3, "distances from the moving body");
+    const std::vector<double> dF = edgeDistances(mesh.points, edges, fixedSource, &nearestFixed);
+    progress.report(0.6, "distances from the fixed surfaces");
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (fixed[i]) continue;
+        if (!std::isfinite(dM[i]))                        // no moving body reachable
+        {
+            A[i] = std::isfinite(dF[i]) ? A[static_cast<std::size_t>(nearestFixed[i])] : 0;
+        }
+        else if (!std::isfinite(dF[i])) A[i] = A[static_cast<std::size_t>(nearestMoving[i])];   // no fixed one
+        else
+        {
+            // Both > 0 off the sources; a_M, a_F the moving shares of the nearest moving and
+            // fixed sources (1 and 0 away from the joints), so that A is continuous with the
+            // fixed rows' own moving share.
+            const double aM = A[static_cast<std::size_t>(nearestMoving[i])];
+            const double aF = A[static_cast<std::size_t>(nearestFixed[i])];
+            const double d = dF[i] + dM[i];
+            A[i] = d > 0 ? (dF[i] * aM + dM[i] * aF) / d : 0.5 * (aM + aF);   // d = 0: coincident points
+        }
+    }
+    // Damped Jacobi sweeps of the |e|-weighted edge Laplacian, the fixed rows held.
+    if (sweeps > 0)
+    {
+        std::vector<double> num(n), den(n);
+        constexpr double omega = 2.0 / 3.0;
+        for (int s = 0; s < sweeps; ++s)
+        {
+            std::fill(num.begin(), num.end(), 0.0);
+            std::fill(den.begin(), den.end(), 0.0);
+            for (const auto& e : edges)
+            {
+                const std::size_t a = static_cast<std::size_t>(e[0]), b = static_cast<std::size_t>(e[1]);
+                const double c = mag(mesh.points[a] - mesh.points[b]);
+                num[a] += c * A[b];
+                den[a] += c;
+                num[b] += c * A[a];
+                den[b] += c;
+            }
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                if (fixed[i] || den[i] <= 0) continue;
+                A[i] = std::clamp((1 - omega) * A[i] + omega * num[i] / den[i], 0.0, 1.0);
+            }
+        }
+    }
+    progress.report(0.8, std::to_string(sweeps) + " smoothing sweeps");
+    // Split A among the moving influences and 1 - A among the fixed ones.
+    constexpr double tiny = 1e-9;
+    std::vector<double> row(m);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (fixed[i]) continue;
+        for (int group = 0; group < 2; ++group)
+        {
+            const bool moving = group == 0;
+            const double share = moving ? A[i] : 1 - A[i];
+            const label src = moving ? nearestMoving[i] : nearestFixed[i];
+            double h = 0, q = 0;
+            for (std::size_t j = 0; j < m; ++j)
+            {
+                if (static_cast<bool>(movingInfluence[j]) != moving) continue;
+                h += std::max(weights[i * m + j], 0.0);
+                if (src >= 0) q += weights[static_cast<std::size_t>(src) * m + j];
+            }
+            // The nearest source's proportions weigh in with `tiny`: they only matter where the
+            // harmonic proportions are tiny themselves (and undefined at 0).
+            const double qScale = q > 0 ? tiny / q : 0;
+            const double total = h + (q > 0 ? tiny : 0);
+            for (std::size_t j = 0; j < m; ++j)
+            {
+                if (static_cast<bool>(movingInfluence[j]) != moving) continue;
+                if (total <= 0)
+                {
+                    // No harmonic weight and no reachable source in this group (then its
+                    // share is 0 up to the smoothing): normaliseRows gives it to the other.
+                    row[j] = 0;
+                    continue;
+                }
+                const double qj = src >= 0 ? weights[static_cast<std::size_t>(src) * m + j] : 0;
+                row[j] = share * (std::max(weights[i * m + j], 0.0) + qScale * qj) / total;
+            }
+        }
+        std::copy(row.begin(), row.end(), weights.begin() + static_cast<std::ptrdiff_t>(i * m));
+    }
+    normaliseRows(weights, m);
+    progress.report(1.0);
+    return A;
 }
 
 } // namespace aqua

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iostream>
 #include <sstream>
 
 namespace aqua
@@ -36,15 +38,54 @@ SegmentKinematics armRotation(const Skeleton& sk, double angle, int nFrames)
 
 struct ArmCase
 {
-    PolyMesh mesh = test::armBoxMesh(2);
-    Skeleton sk = test::armSkeleton();
+    PolyMesh mesh;
+    Skeleton sk;
     SkinWeights W;
-    ArmCase()
+    explicit ArmCase(const std::string& skinWeightsDict = "volumeWeights { method harmonic; }", int n = 2,
+                     double halfWidth = 0.1, double side = 0.6, double length = 1.2)
+    :
+        mesh(test::armBoxMesh(n, halfWidth, side, length)),
+        sk(test::armSkeleton(side))
     {
         std::ostringstream log;
-        W = computeSkinWeights(mesh, sk, readSkinWeightSettings(Dictionary("d"), mesh), log);
+        W = computeSkinWeights(mesh, sk, readSkinWeightSettings(parseDictionary(skinWeightsDict, "d"), mesh), log);
     }
 };
+
+struct RotationLimit
+{
+    double angle = 0;           // rad: the largest rotation tried with every cell valid
+    double minVolume = 0;       // m^3: the smallest cell volume up to it
+    double maxNonOrth = 0;      // deg: the largest non-orthogonality up to it
+    Vector firstInverted;       // m: the rest centre of the first inverted cell
+};
+
+// The arm turned by step, 2 step, ... up to maxAngle (rad) about the shoulder; stops at the
+// first angle with a non-positive cell volume (animateBoundary's check, frameQuality()).
+RotationLimit rotationLimit(const ArmCase& c, double step, double maxAngle)
+{
+    PolyMesh mesh = c.mesh;
+    const MeshGeometry g0 = mesh.geometry();
+    const std::vector<double> rest = g0.cellVolumes;
+    RotationLimit r;
+    r.minVolume = *std::min_element(rest.begin(), rest.end());
+    std::vector<Vector> points(mesh.points.size());
+    for (int k = 1; k * step <= maxAngle + 1e-12; ++k)
+    {
+        const SkinnedMotion motion(c.mesh.points, c.W, motionFrames(armRotation(c.sk, k * step, 2), c.sk));
+        motion.placePointsAtFrame(1, points);
+        const FrameQuality q = frameQuality(mesh, points, rest);
+        if (!(q.minVolume > 0))
+        {
+            r.firstInverted = g0.cellCentres[static_cast<std::size_t>(q.minVolumeCell)];
+            break;
+        }
+        r.angle = k * step;
+        r.minVolume = std::min(r.minVolume, q.minVolume);
+        r.maxNonOrth = std::max(r.maxNonOrth, q.maxNonOrth);
+    }
+    return r;
+}
 
 TEST(AnimateBoundary, ModerateRotationKeepsEveryCell)
 {
@@ -91,6 +132,28 @@ TEST(AnimateBoundary, InvertedCellStopsWithFrameTimeCellAndLocation)
         EXPECT_NE(m.find(" at ("), std::string::npos);
     }
     EXPECT_TRUE(std::filesystem::exists(dir / "quality.dat"));
+}
+
+TEST(AnimateBoundary, DistanceRatioWeightsTurnTheArmMuchFurtherThanHarmonic)
+{
+    // A thin arm (0.1 m square) in a box 1.0 x 1.0 m across and 1.6 m long (0.45 m from the
+    // hand to the box sides, 0.6 m beyond its end): harmonic weights fall steeply next to the
+    // hand and fold its cells after a few degrees; the distance ratio spreads the fall-off over
+    // the distance to the box.
+    const ArmCase harmonic("volumeWeights { method harmonic; }", 2, 0.05, 1.0, 1.6);
+    const ArmCase distanceRatio("volumeWeights { method distanceRatio; }", 2, 0.05, 1.0, 1.6);
+    const double step = 0.02;
+    const RotationLimit h = rotationLimit(harmonic, step, 3.0);
+    const RotationLimit d = rotationLimit(distanceRatio, step, 3.0);
+    std::cout << "arm in a box, largest rotation with every cell valid: harmonic " << h.angle << " rad (min volume "
+              << h.minVolume << " m^3, max non-orthogonality " << h.maxNonOrth << " deg), distanceRatio " << d.angle
+              << " rad (min volume " << d.minVolume << " m^3, max non-orthogonality " << d.maxNonOrth << " deg); first inverted "
+              << "cells at (" << h.firstInverted.x << " " << h.firstInverted.y << " " << h.firstInverted.z << "), ("
+              << d.firstInverted.x << " " << d.firstInverted.y << " " << d.firstInverted.z << ") m\n";
+    EXPECT_GE(h.angle, 0.08);           // ModerateRotationKeepsEveryCell
+    EXPECT_LT(h.angle, 3.0);            // it does fold before 3 rad
+    EXPECT_GT(d.angle, 3 * h.angle);     // measured: 0.16 and 0.74 rad
+    EXPECT_GT(d.minVolume, 0);
 }
 
 TEST(AnimateBoundary, SettingsErrors)

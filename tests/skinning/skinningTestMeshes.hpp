@@ -65,26 +65,28 @@ inline double enclosedVolume(const std::vector<Vector>& p, const std::vector<std
     return v;
 }
 
-//- The straight arm of armBoxMesh(): joints on the line y = z = 0.3 m.
-inline Skeleton armSkeleton()
+//- The straight arm of armBoxMesh(): joints on the line y = z = side / 2 (0.3 m).
+inline Skeleton armSkeleton(double side = 0.6)
 {
+    const double c = side / 2;
     Skeleton s;
     s.source = "test";
-    s.thoraxOrigin = {0.2, 0.3, 0.3};
-    s.shoulder = {0.4, 0.3, 0.3};
-    s.elbow = {0.7, 0.3, 0.3};
-    s.wrist = {0.9, 0.3, 0.3};
-    s.handEnd = {1.0, 0.3, 0.3};
+    s.thoraxOrigin = {0.2, c, c};
+    s.shoulder = {0.4, c, c};
+    s.elbow = {0.7, c, c};
+    s.wrist = {0.9, c, c};
+    s.handEnd = {1.0, c, c};
     return s;
 }
 
-//- Box [0, 1.2] x [0, 0.6] x [0, 0.6] m of n per 0.1 m hexahedra split into 6 tetrahedra each,
-//  without the bar 0.2 < x < 1.0, 0.3 - halfWidth < y, z < 0.3 + halfWidth (the body). Body faces
-//  go to the patches thorax (x < 0.4), upperArm (< 0.7), forearm (< 0.9), hand; the box sides to
-//  outer. Unused points are removed.
-inline PolyMesh armBoxMesh(int n = 2, double halfWidth = 0.1)
+//- Box [0, length] x [0, side] x [0, side] m (multiples of 0.1 m) of n per 0.1 m hexahedra
+//  split into 6 tetrahedra each, without the bar 0.2 < x < 1.0, |y - side/2|, |z - side/2| <
+//  halfWidth (the body). Body faces go to the patches thorax (x < 0.4), upperArm (< 0.7), forearm
+//  (< 0.9), hand; the box sides to outer. Unused points are removed.
+inline PolyMesh armBoxMesh(int n = 2, double halfWidth = 0.1, double side = 0.6, double length = 1.2)
 {
-    const int nx = 12 * n, ny = 6 * n, nz = 6 * n;
+    const int nx = static_cast<int>(std::lround(length * 10)) * n, ny = static_cast<int>(std::lround(side * 10)) * n, nz = ny;
+    const double mid = side / 2;
     const double h = 0.1 / n;
     auto pid = [&](int i, int j, int k) { return static_cast<label>((k * (ny + 1) + j) * (nx + 1) + i); };
     std::vector<Vector> pts;
@@ -93,7 +95,7 @@ inline PolyMesh armBoxMesh(int n = 2, double halfWidth = 0.1)
             for (int i = 0; i <= nx; ++i) pts.push_back({i * h, j * h, k * h});
     auto inBody = [&](const Vector& c)
     {
-        return c.x > 0.2 && c.x < 1.0 && std::abs(c.y - 0.3) < halfWidth && std::abs(c.z - 0.3) < halfWidth;
+        return c.x > 0.2 && c.x < 1.0 && std::abs(c.y - mid) < halfWidth && std::abs(c.z - mid) < halfWidth;
     };
     // Kuhn subdivision: the 6 tetrahedra of the unit cube along the diagonal 0 -> 7.
     static const int kuhn[6][4] = {{0, 1, 3, 7}, {0, 3, 2, 7}, {0, 2, 6, 7}, {0, 6, 4, 7}, {0, 4, 5, 7}, {0, 5, 1, 7}};
@@ -128,11 +130,11 @@ inline PolyMesh armBoxMesh(int n = 2, double halfWidth = 0.1)
         patches[static_cast<std::size_t>(p)].type = p == 0 ? "patch" : "wall";
     }
     const std::vector<Vector> P = used;
-    return polyMeshFromTets(used, tets, patches, [P](const std::array<label, 3>& t)
+    return polyMeshFromTets(used, tets, patches, [P, side, length](const std::array<label, 3>& t)
     {
         const Vector c = (P[static_cast<std::size_t>(t[0])] + P[static_cast<std::size_t>(t[1])] + P[static_cast<std::size_t>(t[2])]) / 3.0;
         const double e = 1e-9;
-        if (c.x < e || c.x > 1.2 - e || c.y < e || c.y > 0.6 - e || c.z < e || c.z > 0.6 - e) return label(0);
+        if (c.x < e || c.x > length - e || c.y < e || c.y > side - e || c.z < e || c.z > side - e) return label(0);
         if (c.x < 0.4) return label(1);
         if (c.x < 0.7) return label(2);
         if (c.x < 0.9) return label(3);
