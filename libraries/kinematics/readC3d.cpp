@@ -73,7 +73,7 @@ C3dFile readC3d(const std::filesystem::path& file, const C3dReadOptions& options
     const double headerRate = codec.float32(&bytes[20]);
 
     // A count or block number as an int; a float parameter outside int's range is bad input.
-    auto count = [&](const char* group, const char* key, int headerValue)
+    auto wholeCount = [&](const char* group, const char* key, int headerValue)
     {
         const double v = number(group, key, headerValue, true);
         const auto n = wholeNumberAsInt(v);
@@ -85,7 +85,7 @@ C3dFile readC3d(const std::filesystem::path& file, const C3dReadOptions& options
         }
         return *n;
     };
-    const int nPoints = count("POINT", "USED", headerPoints);
+    const int nPoints = wholeCount("POINT", "USED", headerPoints);
     auto rounded = [&](const C3dParameter& p, bool asUnsigned)
     {
         const double v = params.number(p, asUnsigned);
@@ -107,7 +107,7 @@ C3dFile readC3d(const std::filesystem::path& file, const C3dReadOptions& options
         fail("The point rate (POINT:RATE) is " + std::to_string(m.rate) + " Hz; it must be positive",
              p ? p->offset : 20, "POINT:RATE");
     }
-    const int dataStartBlock = count("POINT", "DATA_START", headerDataStart);
+    const int dataStartBlock = wholeCount("POINT", "DATA_START", headerDataStart);
     if (dataStartBlock < 2)
     {
         const C3dParameter* p = findParam("POINT", "DATA_START");

@@ -1,5 +1,7 @@
 #include "hydroLoads.hpp"
 
+#include "pointsFile.hpp"
+
 #include "dictionaryIO.hpp"
 #include "error.hpp"
 
@@ -333,12 +335,17 @@ void writeHydroLoads
     for (const Instant& t : times)
     {
         const fs::path timeDir = caseDir / t.name;
-        if (fs::exists(timeDir / "polyMesh/points"))
+        // A moving mesh writes its points with the fields; a static one has constant/polyMesh only.
+        const fs::path pointsFile = fs::exists(timeDir / "polyMesh/points") ? timeDir / "polyMesh/points"
+                                                                           : caseDir / "constant/polyMesh/points";
+        const std::vector<Vector> points = readPolyMeshPoints(pointsFile);
+        if (label(points.size()) != mesh.polyMesh().nPoints())
         {
-            throw FatalError("time " + t.name + " has moving-mesh points (" + (timeDir / "polyMesh/points").string()
-                             + "): the standalone hydroLoads reads constant/polyMesh only; use the pisoFoamLike "
-                             "function object for moving meshes");
+            throw FatalIOError("The points of time " + t.name + " are " + std::to_string(points.size())
+                               + ", the mesh has " + std::to_string(mesh.polyMesh().nPoints()) + ": a mesh of another case?",
+                               {pointsFile.string(), 0, 0});
         }
+        mesh.resetPoints(points);
         const VolVectorField U = VolVectorField::read("U", mesh, timeDir);
         const VolScalarField p = VolScalarField::read("p", mesh, timeDir);
         const std::vector<HydroLoads> loads = computeHydroLoads(U, p, patches, settings, t.value);

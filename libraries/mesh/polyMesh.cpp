@@ -1,4 +1,5 @@
 #include "polyMesh.hpp"
+#include "pointsFile.hpp"
 
 #include "atomicWrite.hpp"
 #include "dictionaryIO.hpp"
@@ -308,6 +309,11 @@ int lineOfListElement(const fs::path& file, std::size_t index, std::size_t skipL
 }
 
 } // namespace
+
+std::vector<Vector> readPolyMeshPoints(const fs::path& pointsFile)
+{
+    return readPointsFile(pointsFile);
+}
 
 PolyMesh PolyMesh::read(const fs::path& polyMeshDir)
 {

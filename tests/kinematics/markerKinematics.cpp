@@ -35,7 +35,7 @@ struct Scenario
 
     Scenario()
     :
-        skeleton{"test", rest.IJ, rest.GH, 0.5 * (rest.EL + rest.EM), 0.5 * (rest.US + rest.RS), rest.M3},
+        skeleton{"test", rest.IJ, rest.GH, 0.5 * (rest.EL + rest.EM), 0.5 * (rest.US + rest.RS), rest.M3, {}},
         motion(skeleton, ScaptionParameters{10 * deg, 130 * deg, 2.0, 30 * deg})
     {}
 

@@ -23,7 +23,7 @@ constexpr double deg = std::numbers::pi / 180;
 TEST(synthesizeMarkers, noiseFreeMarkersRebuildTheFrames)
 {
     const Landmarks L = restLandmarks();
-    const Skeleton sk{"test", L.IJ, L.GH, 0.5 * (L.EL + L.EM), 0.5 * (L.US + L.RS), L.M3};
+    const Skeleton sk{"test", L.IJ, L.GH, 0.5 * (L.EL + L.EM), 0.5 * (L.US + L.RS), L.M3, {}};
     const ScaptionMotion motion(sk, ScaptionParameters{0, 120 * deg, 2, 40 * deg});
     const auto rest = restPoses(sk);
     SyntheticMarkerOptions o;

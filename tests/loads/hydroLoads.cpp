@@ -149,6 +149,52 @@ TEST(hydroLoads, segmentFrameColumns)
     EXPECT_NEAR(at("power [W]"), 0, 0);
 }
 
+TEST(hydroLoads, utilityEqualsFunctionObjectOnAMovingMesh)
+{
+    // The cylinder case with the whole mesh oscillating (OpenFOAM's solidBody syntax): the
+    // utility reads each time's polyMesh/points and agrees with the solver's function object.
+    AQUA_REQUIRE_OPENFOAM();
+    TempDir dir;
+    const fs::path c = dir / "cylinder";
+    makeCylinderCase(c, "(0 0 0)");
+    std::string U = readText(c / "0/U");
+    U = std::regex_replace(U, std::regex("cylinder\\s*\\{[^}]*\\}"),
+                           "cylinder { type movingWallVelocity; value uniform (0 0 0); }");
+    writeText(c / "0/U", U);
+    writeText(c / "constant/dynamicMeshDict",
+        "FoamFile { version 2.0; format ascii; class dictionary; object dynamicMeshDict; }\n"
+        "dynamicFvMesh dynamicMotionSolverFvMesh;\nmotionSolver solidBody;\n"
+        "solidBodyMotionFunction oscillatingLinearMotion;\n"
+        "oscillatingLinearMotionCoeffs { amplitude (0.002 0.001 0); omega 40; }\n");
+    std::string fvSolution = readText(c / "system/fvSolution");
+    const auto solvers = fvSolution.find('{', fvSolution.find("\nsolvers"));
+    ASSERT_NE(solvers, std::string::npos);
+    fvSolution.insert(solvers + 1, "\n    \"pcorr.*\" { solver PCG; preconditioner DIC; tolerance 1e-9; relTol 0; }\n");
+    writeText(c / "system/fvSolution", fvSolution);
+    CommandResult r = runOpenFOAM("blockMesh -case " + c.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    r = run(bin + "/pisoFoamLike -case " + c.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    ASSERT_TRUE(fs::exists(c / "0.05/polyMesh/points")) << r.output;
+
+    r = run(bin + "/hydroLoads -case " + c.string() + " -time 0.025:");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const fs::path fo = c / "postProcessing/hydroLoadsRun/0";
+    const fs::path ut = c / "postProcessing/hydroLoads/0.025";
+    for (const char* patch : {"cylinder", "walls", "body"})
+    {
+        const auto a = dataLines(fo / (std::string(patch) + ".dat"));
+        const auto b = dataLines(ut / (std::string(patch) + ".dat"));
+        ASSERT_EQ(a.size(), 10u) << patch;
+        ASSERT_EQ(b.size(), 2u) << patch;
+        EXPECT_EQ(a[4], b[0]) << patch;
+        EXPECT_EQ(a[9], b[1]) << patch;
+    }
+    // The moving cylinder does work on the water; the water's power on it is not zero.
+    const HydroLoadsTable cyl = readHydroLoadsTable(ut / "cylinder.dat");
+    EXPECT_GT(std::abs(cyl.power[1]), 0.0);
+}
+
 TEST(hydroLoads, functionObjectUtilityAndOpenFOAM)
 {
     AQUA_REQUIRE_OPENFOAM();
