@@ -1,5 +1,7 @@
 #include "meshMotion.hpp"
 
+#include "pointsFile.hpp"
+
 #include "atomicWrite.hpp"
 #include "dictionaryIO.hpp"
 #include "token.hpp"
@@ -257,28 +259,7 @@ void writeMovedPoints(const fs::path& timeDir, std::span<const Vector> points, c
     writeFileAtomically(dir / "points", [&](std::ostream& os)
     {
         writeFoamHeader(os, h, opts);
-        os << '\n' << points.size() << '\n' << '(';
-        if (opts.format.binary)
-        {
-            os.write(reinterpret_cast<const char*>(points.data()), std::streamsize(points.size() * sizeof(Vector)));
-            os << ")\n";
-        }
-        else
-        {
-            os << '\n';
-            std::string buf;
-            for (const auto& p : points)
-            {
-                buf += '(';
-                buf += formatScalar(p.x, opts.precision);
-                buf += ' ';
-                buf += formatScalar(p.y, opts.precision);
-                buf += ' ';
-                buf += formatScalar(p.z, opts.precision);
-                buf += ")\n";
-            }
-            os << buf << ")\n";
-        }
+        writePointsList(os, points, opts);
         writeFoamFooter(os);
     });
 }

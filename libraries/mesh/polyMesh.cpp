@@ -310,6 +310,31 @@ int lineOfListElement(const fs::path& file, std::size_t index, std::size_t skipL
 
 } // namespace
 
+void writePointsList(std::ostream& os, std::span<const Vector> points, const WriteOptions& opts)
+{
+    os << '\n' << points.size() << '\n' << '(';
+    if (opts.format.binary)
+    {
+        static_assert(sizeof(Vector) == 3 * sizeof(double));
+        os.write(reinterpret_cast<const char*>(points.data()), std::streamsize(points.size() * sizeof(Vector)));
+        os << ")\n";
+        return;
+    }
+    os << '\n';
+    std::string buf;
+    for (const auto& p : points)
+    {
+        buf += '(';
+        buf += formatScalar(p.x, opts.precision);
+        buf += ' ';
+        buf += formatScalar(p.y, opts.precision);
+        buf += ' ';
+        buf += formatScalar(p.z, opts.precision);
+        buf += ")\n";
+    }
+    os << buf << ")\n";
+}
+
 std::vector<Vector> readPolyMeshPoints(const fs::path& pointsFile)
 {
     return readPointsFile(pointsFile);
@@ -588,29 +613,7 @@ void PolyMesh::write(const fs::path& polyMeshDir, const WriteOptions& opts) cons
     writeFileAtomically(out / "points", [&](std::ostream& os)
     {
         writeFoamHeader(os, meshHeader("vectorField", "points"), opts);
-        os << '\n' << points.size() << '\n' << '(';
-        if (opts.format.binary)
-        {
-            static_assert(sizeof(Vector) == 3 * sizeof(double));
-            os.write(reinterpret_cast<const char*>(points.data()), std::streamsize(points.size() * sizeof(Vector)));
-            os << ")\n";
-        }
-        else
-        {
-            os << '\n';
-            std::string buf;
-            for (const auto& p : points)
-            {
-                buf += '(';
-                buf += formatScalar(p.x, opts.precision);
-                buf += ' ';
-                buf += formatScalar(p.y, opts.precision);
-                buf += ' ';
-                buf += formatScalar(p.z, opts.precision);
-                buf += ")\n";
-            }
-            os << buf << ")\n";
-        }
+        writePointsList(os, points, opts);
         writeFoamFooter(os);
     });
 
