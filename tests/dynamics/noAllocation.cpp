@@ -1,38 +1,13 @@
 // inverseDynamics() runs per frame: once its ChainData is made it must not allocate (STYLE.md,
-// the Pinocchio habit). Counted by replacing the global operator new in this test program.
+// the Pinocchio habit). Counted by tests/allocationCounter.hpp.
 #include "inverseDynamics.hpp"
 
 #include "armModel.hpp"
 #include "smoothChainMotion.hpp"
 
+#include "allocationCounter.hpp"
+
 #include <gtest/gtest.h>
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
-namespace
-{
-
-std::atomic<long> allocations{0};
-
-} // namespace
-
-// The replacements pair malloc with free; GCC cannot see that they replace each other.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t size)
-{
-    ++allocations;
-    if (void* p = std::malloc(size ? size : 1)) return p;
-    throw std::bad_alloc();
-}
-
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-
-#pragma GCC diagnostic pop
 
 using namespace aqua;
 using namespace aqua::test;
@@ -52,13 +27,13 @@ TEST(inverseDynamics, allocatesNothingPerFrame)
     env.fluidDensity = 1000;
 
     {
-        const long start = allocations.load();
+        const long start = allocationCount();
         const std::vector<double> probe(10);
-        EXPECT_GT(allocations.load(), start) << "the counter does not see allocations";
+        EXPECT_GT(allocationCount(), start) << "the counter does not see allocations";
     }
-    const long before = allocations.load();
+    const long before = allocationCount();
     for (int frame = 0; frame < 100; ++frame) inverseDynamics(model, data, motion, fluid, env);
-    const long after = allocations.load();
+    const long after = allocationCount();
     EXPECT_EQ(after - before, 0);
     EXPECT_GT(data.joints[2].ics.force.norm(), 0);
 }

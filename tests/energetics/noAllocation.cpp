@@ -1,5 +1,5 @@
 // The per-frame energetics (joint powers, energies, power balance) allocate nothing, like
-// inverseDynamics(). Counted by replacing the global operator new in this test program.
+// inverseDynamics(). Counted by tests/allocationCounter.hpp.
 #include "jointPower.hpp"
 #include "powerBalance.hpp"
 #include "segmentEnergy.hpp"
@@ -7,34 +7,9 @@
 #include "dynamics/armModel.hpp"
 #include "dynamics/smoothChainMotion.hpp"
 
+#include "allocationCounter.hpp"
+
 #include <gtest/gtest.h>
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
-namespace
-{
-
-std::atomic<long> allocations{0};
-
-} // namespace
-
-// The replacements pair malloc with free; GCC cannot see that they replace each other.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t size)
-{
-    ++allocations;
-    if (void* p = std::malloc(size ? size : 1)) return p;
-    throw std::bad_alloc();
-}
-
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-
-#pragma GCC diagnostic pop
 
 using namespace aqua;
 using namespace aqua::test;
@@ -55,17 +30,17 @@ TEST(energetics, allocatesNothingPerFrame)
     inverseDynamics(model, data, motion, {}, env);
 
     {
-        const long start = allocations.load();
+        const long start = allocationCount();
         const std::vector<double> probe(10);
-        EXPECT_GT(allocations.load(), start) << "the counter does not see allocations";
+        EXPECT_GT(allocationCount(), start) << "the counter does not see allocations";
     }
-    const long before = allocations.load();
+    const long before = allocationCount();
     double sum = 0;
     for (int frame = 0; frame < 100; ++frame)
     {
         jointPowers(model, data, motion, power);
         sum += chainEnergy(model, motion, env).total() + powerBalance(model, data, motion, env).residual();
     }
-    EXPECT_EQ(allocations.load() - before, 0);
+    EXPECT_EQ(allocationCount() - before, 0);
     EXPECT_TRUE(std::isfinite(sum));
 }
