@@ -106,8 +106,7 @@ TEST_P(ParallelRun, parallelRunEqualsTheSerialRun)
     makeCase(parallel, v);
 
     // hypre starts MPI in the serial run too: no LeakSanitizer there either (see mpirun())
-    const std::string serialEnv = v.pSolver.find("BoomerAMG") != std::string::npos
-                                ? "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 " : "";
+    const std::string serialEnv = v.pSolver.find("BoomerAMG") != std::string::npos ? withoutLeakCheck + " " : "";
     runOk(serialEnv + bin("pisoFoamLike") + " -case " + serial.string());
     runOk(bin("decomposeCase") + " -case " + parallel.string());
     const test::CommandResult run = runOk(mpirun(v.nProcs) + bin("pisoFoamLike") + " -parallel -case " + parallel.string());
@@ -295,7 +294,7 @@ TEST(ParallelRun, functionObjectsWriteTheSerialRunsTables)
     const test::CommandResult run = runOk(mpirun(v.nProcs) + bin("pisoFoamLike") + " -parallel -case " + parallel.string());
     ASSERT_FALSE(HasFailure()) << run.output;
     double worst = 0;
-    std::string worstColumn;
+    std::string worstTable;
     for (const char* table : {"forces1/0/force.dat", "forces1/0/moment.dat", "coeffs1/0/coefficient.dat", "probes1/0/p",
                               "hydro1/0/movingWall.dat", "hydro1/0/fixedWalls.dat", "hydro1/0/body.dat"})
     {
@@ -308,26 +307,15 @@ TEST(ParallelRun, functionObjectsWriteTheSerialRunsTables)
         {
             EXPECT_FALSE(fs::exists(parallel / ("processor" + std::to_string(proc)) / "postProcessing"));
         }
-        const std::size_t nColumns = b[0].size();
-        for (std::size_t c = 0; c < nColumns; ++c)
+        const double d = expectColumnsAgree(a, b, 1e-6, table);
+        if (d > worst)
         {
-            double scale = 0, diff = 0;
-            for (std::size_t r = 0; r < b.size(); ++r)
-            {
-                ASSERT_EQ(a[r].size(), nColumns) << "row " << r;
-                scale = std::max(scale, std::abs(b[r][c]));
-                diff = std::max(diff, std::abs(a[r][c] - b[r][c]));
-            }
-            EXPECT_LE(diff, 1e-6 * scale + 1e-12) << "column " << c;
-            if (scale > 0 && diff / scale > worst)
-            {
-                worst = diff / scale;
-                worstColumn = std::string(table) + " column " + std::to_string(c);
-            }
+            worst = d;
+            worstTable = table;
         }
     }
     std::cout << "[ measured ] function object tables, parallel against serial: largest difference " << worst
-              << " of the column's largest value (" << worstColumn << ")\n";
+              << " of the column's largest value (" << worstTable << ")\n";
     // Not zero by accident: the lid drags the water along it.
     EXPECT_GT(std::abs(readTable(serial / "postProcessing/forces1/0/force.dat").back()[1]), 1e-3);
 }
@@ -388,19 +376,7 @@ TEST(ParallelRun, cylinderEqualsTheSerialRun)
     const auto a = readTable(parallel / "postProcessing/coeffs/0/coefficient.dat");
     const auto b = readTable(serial / "postProcessing/coeffs/0/coefficient.dat");
     ASSERT_EQ(b.size(), 40u);
-    ASSERT_EQ(a.size(), b.size());
-    double worst = 0;
-    for (std::size_t c = 1; c < b[0].size(); ++c)
-    {
-        double scale = 0, diff = 0;
-        for (std::size_t r = 0; r < b.size(); ++r)
-        {
-            scale = std::max(scale, std::abs(b[r][c]));
-            diff = std::max(diff, std::abs(a[r][c] - b[r][c]));
-        }
-        EXPECT_LE(diff, 1e-6 * scale + 1e-12) << "column " << c;
-        if (scale > 0) worst = std::max(worst, diff / scale);
-    }
+    const double worst = expectColumnsAgree(a, b, 1e-6, "coefficient.dat", 1);
     std::cout << "[ measured ] cylinder, " << n << " cells, 2 processes: relative L2 of U " << dU << ", of p " << dp
               << "; force coefficients within " << worst << " of each column's largest value\n";
     EXPECT_LT(dU, 1e-6);

@@ -219,8 +219,7 @@ TEST(scaptionTutorial, tinyCaseEndToEnd)
                 "numberOfSubdomains 2;\nmethod scotch;\n");
         }
         // hypre starts MPI in the serial run as well: without LeakSanitizer, as under mpirun
-        const std::string noLeakCheck = "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ";
-        const CommandResult rs = run(noLeakCheck + bin("pisoFoamLike") + " -case " + serial.string());
+        const CommandResult rs = run(withoutLeakCheck + " " + bin("pisoFoamLike") + " -case " + serial.string());
         ASSERT_EQ(rs.exitCode, 0) << rs.output;
         const CommandResult rd = run(bin("decomposeCase") + " -case " + parallel.string());
         ASSERT_EQ(rd.exitCode, 0) << rd.output;
@@ -242,18 +241,7 @@ TEST(scaptionTutorial, tinyCaseEndToEnd)
             const fs::path table = fs::path("postProcessing/hydroLoads/0") / (std::string(patch) + ".dat");
             const NamedTable a = readNamedTable(serial / table), b = readNamedTable(parallel / table);
             ASSERT_EQ(a.rows.size(), 5u) << patch;
-            ASSERT_EQ(b.rows.size(), a.rows.size()) << patch;
-            for (std::size_t j = 0; j < a.rows[0].size(); ++j)
-            {
-                double largest = 1e-300, difference = 0;
-                for (std::size_t k = 0; k < a.rows.size(); ++k)
-                {
-                    largest = std::max(largest, std::abs(a.rows[k][j]));
-                    difference = std::max(difference, std::abs(a.rows[k][j] - b.rows[k][j]));
-                }
-                worst = std::max(worst, difference / largest);
-                EXPECT_LT(difference, 1e-6 * largest) << patch << " column " << j;
-            }
+            worst = std::max(worst, expectColumnsAgree(b.rows, a.rows, 1e-6, patch));
         }
         std::cout << "two processes: loads tables within " << worst << " of each column's largest value\n";
     }

@@ -55,8 +55,29 @@ void startHypre()
 }
 
 
-//- What a hierarchy is built from: a matrix's addressing and coefficients (this process's rows),
-//  and its interfaces' coefficients in the global numbering.
+//- The coupled coefficients of A's interfaces, columns in the numbering of all processes'
+//  cells from `first` (one exchange per interface).
+std::vector<CoupledCoefficient> coupledCoefficients(const LduMatrix& A, long long first)
+{
+    std::vector<long long> globalCells(std::size_t(A.size()));
+    std::iota(globalCells.begin(), globalCells.end(), first);
+    std::vector<CoupledCoefficient> coupled;
+    for (const auto& interface : A.interfaces()) interface->appendCoupledCoefficients(globalCells, coupled);
+    return coupled;
+}
+
+bool sameCoupling(const std::vector<CoupledCoefficient>& a, const std::vector<CoupledCoefficient>& b)
+{
+    const auto equal = [](const CoupledCoefficient& x, const CoupledCoefficient& y)
+    {
+        return x.row == y.row && x.column == y.column && x.value == y.value;
+    };
+    return std::equal(a.begin(), a.end(), b.begin(), b.end(), equal);
+}
+
+//- What a hierarchy is built from: a matrix's addressing and coefficients (this process's rows;
+//  `lower` empty for a symmetric matrix), and its interfaces' coefficients in the global
+//  numbering.
 struct MatrixCopy
 {
     std::vector<label> lowerAddr, upperAddr;
@@ -64,29 +85,25 @@ struct MatrixCopy
     std::vector<CoupledCoefficient> coupled;
     long long first = 0;        // this process's first row in the global numbering
 
-    explicit MatrixCopy(const LduMatrix& A)
+    MatrixCopy(const LduMatrix& A, long long firstRow, std::vector<CoupledCoefficient> coupledCoeffs)
     :
         lowerAddr(A.addressing().lowerAddr()),
         upperAddr(A.addressing().upperAddr()),
         diag(A.diag()),
         upper(A.upper()),
-        lower(A.lower()),
-        first(Pstream::exclusiveSum(A.size()))
-    {
-        std::vector<long long> globalCells(diag.size());
-        std::iota(globalCells.begin(), globalCells.end(), first);
-        for (const auto& interface : A.interfaces()) interface->appendCoupledCoefficients(globalCells, coupled);
-    }
+        lower(A.symmetric() ? std::vector<double>() : A.lower()),
+        coupled(std::move(coupledCoeffs)),
+        first(firstRow)
+    {}
 
-    bool operator==(const MatrixCopy& o) const
+    const std::vector<double>& lowerOrUpper() const { return lower.empty() ? upper : lower; }
+
+    //- The same matrix as A on this process, its interfaces aside (no copy made).
+    bool sameRows(const LduMatrix& A, long long firstRow) const
     {
-        const auto same = [](const CoupledCoefficient& a, const CoupledCoefficient& b)
-        {
-            return a.row == b.row && a.column == b.column && a.value == b.value;
-        };
-        return first == o.first && lowerAddr == o.lowerAddr && upperAddr == o.upperAddr && diag == o.diag
-            && upper == o.upper && lower == o.lower
-            && std::equal(coupled.begin(), coupled.end(), o.coupled.begin(), o.coupled.end(), same);
+        return first == firstRow && lower.empty() == A.symmetric()
+            && lowerAddr == A.addressing().lowerAddr() && upperAddr == A.addressing().upperAddr()
+            && diag == A.diag() && upper == A.upper() && (lower.empty() || lower == A.lower());
     }
 };
 
@@ -166,6 +183,7 @@ private:
         const auto& l = A.lowerAddr;
         const auto& u = A.upperAddr;
         const auto& coupled = A.coupled;
+        const auto& lower = A.lowerOrUpper();
 
         // Row sizes (diagonal block: this process's columns; off-diagonal block: the others)
         std::vector<HYPRE_Int> nDiag(n, 1), nOffd(n, 0);
@@ -191,7 +209,7 @@ private:
         for (std::size_t f = 0; f < l.size(); ++f)
         {
             put(std::size_t(l[f]), first + u[f], A.upper[f]);
-            put(std::size_t(u[f]), first + l[f], A.lower[f]);
+            put(std::size_t(u[f]), first + l[f], lower[f]);
         }
         for (const auto& c : coupled) put(std::size_t(c.row), c.column, c.value);
 
@@ -274,14 +292,17 @@ private:
 std::unique_ptr<Preconditioner> makeBoomerAMGPreconditioner(const LduMatrix& A)
 {
     static bool clearAtFinalize = false;
-    MatrixCopy matrix(A);
+    const long long first = Pstream::exclusiveSum(A.size());
+    const std::vector<CoupledCoefficient> coupled = coupledCoefficients(A, first);
     auto& entries = cache();
     // Every process looks up the same entry: reused only when it is the same matrix on all.
     for (std::size_t k = 0; k < cacheSize; ++k)
     {
-        const bool same = k < entries.size() && entries[k].matrix == matrix;
+        const bool same = k < entries.size() && entries[k].matrix.sameRows(A, first)
+                       && sameCoupling(entries[k].matrix.coupled, coupled);
         if (Pstream::allOf(same)) return std::make_unique<SharedBoomerAMG>(entries[k].amg);
     }
+    MatrixCopy matrix(A, first, coupled);
     auto amg = std::make_shared<const BoomerAMGPreconditioner>(matrix);
     if (!clearAtFinalize)
     {
