@@ -29,6 +29,7 @@ set(AQUA_TEST_LIBS aquaMesh aquaMeshing aquaFiniteVolume aquaSkinning)
 aqua_test_suite(meshTests
   mesh/cellLocator.cpp
   mesh/polyMesh.cpp
+  mesh/thinCells.cpp
   core/badInput.cpp
 )
 

@@ -8,6 +8,7 @@ add_library(aquaMesh
     polyMesh.cpp
     renumber.cpp
     tetMesh.cpp
+    thinCells.cpp
 )
 target_include_directories(aquaMesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aquaMesh PUBLIC aquaCore)

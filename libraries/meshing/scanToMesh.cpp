@@ -4,6 +4,7 @@
 #include "bodySegments.hpp"
 #include "dictionaryIO.hpp"
 #include "improveNonOrthogonality.hpp"
+#include "thinCells.hpp"
 #include "meshCheck.hpp"
 #include "readSurface.hpp"
 #include "renumber.hpp"
@@ -156,6 +157,8 @@ ScanToMeshSettings readScanToMeshDict(const Dictionary& dict, const std::filesys
     if (s.targetNonOrthogonality >= 90) mesh.lookupEntry("targetNonOrthogonality").fail("targetNonOrthogonality must be below 90 degrees");
     s.improveSweeps = mesh.getOrDefault<int>("improveSweeps", 20);
     if (s.improveSweeps < 0) mesh.lookupEntry("improveSweeps").fail("improveSweeps must not be negative");
+    s.minThicknessRatio = nonNegative(mesh, "minThicknessRatio", 0.1);
+    if (s.minThicknessRatio >= 1) mesh.lookupEntry("minThicknessRatio").fail("minThicknessRatio must be below 1 (0: merge no cell)");
     if (m.sliverBound >= 60) mesh.lookupEntry("sliverBound").fail("sliverBound must be below 60 degrees");
     if (mesh.found("optimisation"))
     {
@@ -281,6 +284,15 @@ MeshReport meshReport(const PolyMesh& mesh, const std::vector<std::string>& body
             r.minVolumeRatioAt = geo.cellCentres[std::size_t(vo < vn ? o : n)];
         }
     }
+    const std::vector<double> thickness = thicknessRatios(mesh, geo);
+    for (std::size_t c = 0; c < thickness.size(); ++c)
+    {
+        if (thickness[c] < r.minThicknessRatio)
+        {
+            r.minThicknessRatio = thickness[c];
+            r.minThicknessRatioAt = geo.cellCentres[c];
+        }
+    }
     // Dihedral angles of each tetrahedral cell: between the outward normals of two of its
     // faces, the interior angle is pi minus the angle between them.
     std::vector<std::vector<std::pair<label, bool>>> cellFaces(std::size_t(mesh.nCells()));
@@ -327,13 +339,16 @@ void printMeshReport(std::ostream& os, const MeshReport& r)
        << "    max skewness " << r.maxSkewness << '\n'
        << "    min dihedral angle " << r.minDihedral << " deg (at " << str(r.minDihedralAt) << ")\n"
        << "    min volume ratio of neighbours " << r.minVolumeRatio << " (at " << str(r.minVolumeRatioAt) << ")\n"
+       << "    min thickness ratio of neighbours " << r.minThicknessRatio << " (at " << str(r.minThicknessRatioAt) << "); "
+       << r.nMergedCells << " thin cells merged\n"
        << "    body patches' area " << r.bodyArea << " m^2\n"
        << "    checkMesh checks failed: " << r.nFailedChecks << '\n';
-    if (r.minVolumeRatio < 1e-2)
+    if (r.minThicknessRatio < 0.05)
     {
-        os << "Warning: the cell at " << str(r.minVolumeRatioAt) << " is " << 1 / r.minVolumeRatio
-           << " times smaller than its neighbour (a sliver): its Courant number will be that much larger than its\n"
-              "    neighbours'. Remeshing with another bodySize or box may remove it.\n";
+        os << "Warning: the cell at " << str(r.minThicknessRatioAt) << " is " << 1 / r.minThicknessRatio
+           << " times thinner than a neighbour (volume over face area): its Courant number will be that much larger\n"
+              "    than its neighbours'. mesh { minThicknessRatio ...; } merges such cells; remeshing with another\n"
+              "    bodySize or box may remove it.\n";
     }
 }
 
@@ -356,6 +371,8 @@ std::string reportTable(const MeshReport& r)
        << "maxSkewness\t" << r.maxSkewness << "\t-\n"
        << "minDihedralAngle\t" << r.minDihedral << "\tdeg\n"
        << "minNeighbourVolumeRatio\t" << r.minVolumeRatio << "\t-\n"
+       << "minNeighbourThicknessRatio\t" << r.minThicknessRatio << "\t-\n"
+       << "mergedThinCells\t" << r.nMergedCells << "\t-\n"
        << "bodyArea\t" << r.bodyArea << "\tm^2\n"
        << "failedChecks\t" << r.nFailedChecks << "\t-\n";
     return os.str();
@@ -422,12 +439,24 @@ MeshReport runScanToMesh(const std::filesystem::path& caseDir, const ScanToMeshS
 
     PolyMesh poly = polyMeshOfFluid(tets, mesh.domain, s.sides, bodyPatches, s.bodyPatchType,
         [&](const Vector& x) { return segments ? segments->segmentOf(x) : 0; });
+    label nMerged = 0;
+    if (s.minThicknessRatio > 0)
+    {
+        const ThinCellMerge thin = mergeThinCells(poly, s.minThicknessRatio);
+        nMerged = thin.nMerged;
+        log << "Thin cells (thickness V / sum|S_f| below " << s.minThicknessRatio << " of a neighbour's): "
+            << thin.nMerged << " merged into a neighbour";
+        if (!thin.mergedAt.empty()) log << " (the first at " << str(thin.mergedAt.front()) << " m)";
+        log << "; smallest ratio " << thin.worstRatioBefore << " before, " << thin.worstRatioAfter << " after\n";
+        for (const Vector& x : thin.leftAt) log << "Warning: a thin cell at " << str(x) << " m has no neighbour it can merge with\n";
+    }
     renumberCells(poly, reverseCuthillMcKee(poly));
     poly.write(caseDir / "constant/polyMesh", writeOptions);
     log << "Wrote " << (caseDir / "constant/polyMesh").string() << '\n';
     writeStl(caseDir / "constant/triSurface/repaired.stl", body);
 
-    const MeshReport report = meshReport(poly, bodyPatches);
+    MeshReport report = meshReport(poly, bodyPatches);
+    report.nMergedCells = nMerged;
     writeMeshReport(caseDir, report, log);
     return report;
 }

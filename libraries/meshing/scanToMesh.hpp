@@ -2,7 +2,8 @@
 // unit) -> repairSurface() -> segment volumes (constant/segmentVolumes) -> Mesh_3 tetrahedra
 // of the domain box minus the body -> polyMesh (box sides named and typed from the
 // dictionary, the body split into wall patches thorax, upperArm, forearm, hand by
-// bodySegments.hpp) renumbered by reverse Cuthill-McKee -> mesh report. The dictionary,
+// bodySegments.hpp), thin cells merged into a neighbour (thinCells.hpp), renumbered by
+// reverse Cuthill-McKee -> mesh report. The dictionary,
 // system/scanToMeshDict, is documented in doc/scanToMesh.md; readScanToMeshDict() checks
 // every keyword (FatalIOError naming the file, line, keyword and valid choices).
 #pragma once
@@ -37,6 +38,7 @@ struct ScanToMeshSettings
     TetMeshSettings mesh;                   // domain filled in by runScanToMesh
     double targetNonOrthogonality = 60;     // degrees: interior points move to bring faces below
     int improveSweeps = 20;                 // sweeps of improveNonOrthogonality(); 0: none
+    double minThicknessRatio = 0.1;         // cells thinner than this times a neighbour are merged (thinCells.hpp); 0: none
 };
 
 ScanToMeshSettings readScanToMeshDict(const Dictionary& dict, const std::filesystem::path& caseDir);
@@ -51,8 +53,11 @@ struct MeshReport
     double maxSkewness = 0;
     double minDihedral = 0;         // degrees, over the tetrahedra (0 without any)
     double minVolumeRatio = 1;      // min over internal faces of V_smaller / V_larger of the two cells
+    double minThicknessRatio = 1;   // min over cells of h / (largest h of a neighbour), h = V / sum|S_f|
+    label nMergedCells = 0;         // thin cells merged into a neighbour
     Vector maxNonOrthAt, minDihedralAt;         // m, face centre and cell centre where they are
     Vector minVolumeRatioAt;        // m, the centre of the smaller cell
+    Vector minThicknessRatioAt;     // m, that cell's centre
     double bodyArea = 0;            // m^2, faces of the body patches
     int nFailedChecks = 0;
 };

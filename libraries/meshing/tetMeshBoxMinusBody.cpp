@@ -219,12 +219,13 @@ std::vector<Tr::Vertex_handle> verticesOffTheBoundary(const C3t3& c3t3, const On
 //  surface along a fitted plane, and when that fails it is still marked a surface vertex
 //  (CGAL 5.5 C3T3_helpers::rebuild_restricted_delaunay). Its facets then bound the fluid
 //  away from every surface: a pocket in the box wall, whose faces the polyMesh conversion
-//  could only give to the body. Such vertices are made interior again and Delaunay
-//  refinement resumes with the facet topology criterion alone (no sizes, which the
-//  optimised mesh need not meet everywhere), in the triangulation as it is (the protecting
-//  balls' weights kept): the facets, no longer with all vertices on the surface, are split
-//  at their surface centres. `rounds` 0 only checks (after exudation, whose weights
-//  refinement must not inherit). A FatalError if such vertices remain.
+//  could only give to the body. Such vertices are removed from the triangulation (those of
+//  the protected features, the box's edges, are made interior instead) and Delaunay
+//  refinement resumes with the facet topology criterion alone (no sizes, which the optimised
+//  mesh need not meet everywhere), in the triangulation as it is (the protecting balls'
+//  weights kept): facets without all their vertices on the surface are split at their
+//  surface centres. `rounds` 0 only checks (after exudation, whose weights refinement must
+//  not inherit). A FatalError if such vertices remain.
 void restoreBoundary(C3t3& c3t3, const Domain& domain, const OnBoundary& on, const std::string& stage, int rounds,
                      std::ostream& log)
 {
@@ -237,14 +238,33 @@ void restoreBoundary(C3t3& c3t3, const Domain& domain, const OnBoundary& on, con
         const Point p = c3t3.triangulation().point(off.front()).point();
         log << "    " << stage << " left " << off.size() << " point(s) of the fluid's boundary on neither the box nor the body"
             << " (first at (" << p.x() << ' ' << p.y() << ' ' << p.z() << ") m): refining again\n";
+        // Removed from the triangulation: kept as interior points a fraction of a cell from
+        // the surface, the refinement would split the surface around each until no surface
+        // facet's ball holds it, leaving a cluster of tiny cells there (measured: the sphere of
+        // tutorials/validation/sphereGalilean, a point 0.9 mm off the surface with 16.7 mm
+        // cells gave facets of 0.8 mm and cells 1/4,600 of their neighbours' volume, whose
+        // Courant number diverged). Points of the protected features (box edges) stay, as
+        // interior points. refine_mesh_3 clears and rebuilds the complex's cells and facets
+        // from the triangulation before it refines, so the cells the removals make are given
+        // their subdomains there.
+        std::size_t removed = 0;
         for (const auto& v : off)
         {
-            c3t3.set_dimension(v, 3);
-            c3t3.set_index(v, domain.index_from_subdomain_index(1));
+            if (c3t3.in_dimension(v) == 2 || c3t3.in_dimension(v) == 3)
+            {
+                c3t3.triangulation().remove(v);
+                ++removed;
+            }
+            else
+            {
+                c3t3.set_dimension(v, 3);
+                c3t3.set_index(v, domain.index_from_subdomain_index(1));
+            }
         }
         const std::size_t before = c3t3.triangulation().number_of_vertices();
         CGAL::refine_mesh_3(c3t3, domain, criteria, P::no_perturb(), P::no_exude(), P::manifold(), P::no_reset_c3t3());
-        log << "    refinement added " << c3t3.triangulation().number_of_vertices() - before << " point(s)\n";
+        log << "    removed " << removed << " of them; refinement added " << c3t3.triangulation().number_of_vertices() - before
+            << " point(s)\n";
     }
     const std::vector<Tr::Vertex_handle> off = verticesOffTheBoundary(c3t3, on);
     if (!off.empty())

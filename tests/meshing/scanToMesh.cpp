@@ -335,7 +335,8 @@ TEST(ScanToMesh, sphereScanInMillimetresWithoutSkeleton)
 TEST(ScanToMesh, theReportFindsACellMuchSmallerThanItsNeighbour)
 {
     // Two cells along x whose sizes differ 1000 times (simpleGrading): no check of checkMesh
-    // fails, but the small cell sets the Courant number: the report names it.
+    // fails, but the small cell sets the Courant number: the report names it (the mesh is not
+    // scanToMesh's, so nothing is merged).
     BoxMeshSpec spec;
     spec.max = {2, 1, 1};
     spec.nCells = {2, 1, 1};
@@ -345,8 +346,12 @@ TEST(ScanToMesh, theReportFindsACellMuchSmallerThanItsNeighbour)
     EXPECT_TRUE(r.minVolumeRatioAt.x < 0.01 || r.minVolumeRatioAt.x > 1.99) << r.minVolumeRatioAt.x;   // the small cell
     std::ostringstream os;
     printMeshReport(os, r);
+    // thickness V / sum|S_f| of cells 2/1.001 and 2e-3/1.001 m long, 1 m square
+    const double a = 2 / 1.001, b = 2e-3 / 1.001;
+    EXPECT_NEAR(r.minThicknessRatio, (b / (2 + 4 * b)) / (a / (2 + 4 * a)), 1e-12);
+    EXPECT_TRUE(r.minThicknessRatioAt.x > 1.99) << r.minThicknessRatioAt.x;
     EXPECT_NE(os.str().find("Warning: the cell at ("), std::string::npos) << os.str();
-    EXPECT_NE(os.str().find("1000 times smaller than its neighbour"), std::string::npos) << os.str();
+    EXPECT_NE(os.str().find("200.96 times thinner than a neighbour"), std::string::npos) << os.str();
 
     spec.grading = {1, 1, 1};
     std::ostringstream even;
