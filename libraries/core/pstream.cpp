@@ -142,6 +142,24 @@ void sum(std::span<double> values)
     MPI_Allreduce(MPI_IN_PLACE, values.data(), int(values.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
 }
 
+void sumEach(std::initializer_list<Vector*> vectors, std::initializer_list<double*> numbers)
+{
+    if (!parRun()) return;
+    std::vector<double> values;
+    values.reserve(3 * vectors.size() + numbers.size());
+    for (const Vector* v : vectors) for (int c = 0; c < 3; ++c) values.push_back((*v)[c]);
+    for (const double* x : numbers) values.push_back(*x);
+    sum(values);
+    std::size_t k = 0;
+    for (Vector* v : vectors) for (int c = 0; c < 3; ++c) (*v)[c] = values[k++];
+    for (double* x : numbers) *x = values[k++];
+}
+
+void sumEach(std::initializer_list<double*> numbers)
+{
+    sumEach({}, numbers);
+}
+
 bool anyOf(bool v)
 {
     if (!parRun()) return v;

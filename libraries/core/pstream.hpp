@@ -15,7 +15,10 @@
 // process (MPI_Abort), so that no process waits for ever for one that has stopped.
 #pragma once
 
+#include "vector.hpp"
+
 #include <functional>
+#include <initializer_list>
 #include <span>
 #include <string>
 #include <vector>
@@ -57,6 +60,10 @@ long long sum(long long v);
 long long exclusiveSum(long long v);
 //- Element-wise sums of several values in one message (in place).
 void sum(std::span<double> values);
+//- The same for values held apart: each number and vector pointed to is replaced by its sum
+//  over all processes (one message), e.g. sumEach({&force, &moment}, {&area}).
+void sumEach(std::initializer_list<Vector*> vectors, std::initializer_list<double*> numbers = {});
+void sumEach(std::initializer_list<double*> numbers);
 //- Is `v` true on any process / on all processes?
 bool anyOf(bool v);
 bool allOf(bool v);

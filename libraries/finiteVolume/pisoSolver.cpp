@@ -282,14 +282,8 @@ std::pair<double, double> PisoSolver::courantNumberOf(const std::vector<double>&
         sum += sumPhi[c];
         volume += m.V()[c];
     }
-    if (Pstream::parRun())
-    {
-        double sv[2] = {sum, volume};
-        Pstream::sum(sv);
-        sum = sv[0];
-        volume = sv[1];
-        maxRatio = Pstream::max(maxRatio);
-    }
+    Pstream::sumEach({&sum, &volume});
+    maxRatio = Pstream::max(maxRatio);
     const double dt = runTime_.deltaT();
     return {0.5 * (sum / volume) * dt, 0.5 * maxRatio * dt};
 }
@@ -550,15 +544,7 @@ void PisoSolver::adjustPhi(std::vector<double>& phiHbyA) const
     }
     double totalFlux = vSmall;
     for (label f = 0; f < m.nInternalFaces(); ++f) totalFlux += std::abs(phiHbyA[std::size_t(f)]);
-    if (Pstream::parRun())
-    {
-        double sums[4] = {massIn, fixedMassOut, adjustableMassOut, totalFlux};
-        Pstream::sum(sums);
-        massIn = sums[0];
-        fixedMassOut = sums[1];
-        adjustableMassOut = sums[2];
-        totalFlux = sums[3];
-    }
+    Pstream::sumEach({&massIn, &fixedMassOut, &adjustableMassOut, &totalFlux});
     if (std::abs(adjustableMassOut) > vSmall && std::abs(adjustableMassOut) / totalFlux > small)
     {
         const double massCorr = (massIn - fixedMassOut) / adjustableMassOut;
@@ -611,14 +597,7 @@ void PisoSolver::continuityErrors()
         global += contErr[c] * m.V()[c];
         volume += m.V()[c];
     }
-    if (Pstream::parRun())
-    {
-        double sums[3] = {sumLocal, global, volume};
-        Pstream::sum(sums);
-        sumLocal = sums[0];
-        global = sums[1];
-        volume = sums[2];
-    }
+    Pstream::sumEach({&sumLocal, &global, &volume});
     const double dt = runTime_.deltaT();
     sumLocal = dt * sumLocal / volume;
     global = dt * global / volume;

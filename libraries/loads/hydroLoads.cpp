@@ -32,20 +32,6 @@ double scalarEntry(const Dictionary& d, const std::string& key)
     return e.get<Dimensioned<double>>().value;
 }
 
-//- In a parallel run: the patch's sums over every process's faces (the identity serially).
-void sumOverProcesses(HydroLoads& l, Vector& areaMoment)
-{
-    std::array<Vector*, 5> vectors{&l.pressureForce, &l.viscousForce, &l.pressureMoment, &l.viscousMoment, &areaMoment};
-    std::array<double, 17> values{};
-    for (std::size_t k = 0; k < vectors.size(); ++k) for (int c = 0; c < 3; ++c) values[3 * k + std::size_t(c)] = (*vectors[k])[c];
-    values[15] = l.power;
-    values[16] = l.area;
-    Pstream::sum(values);
-    for (std::size_t k = 0; k < vectors.size(); ++k) for (int c = 0; c < 3; ++c) (*vectors[k])[c] = values[3 * k + std::size_t(c)];
-    l.power = values[15];
-    l.area = values[16];
-}
-
 } // namespace
 
 double transportDensity(const fs::path& caseDir)
@@ -192,7 +178,8 @@ std::vector<HydroLoads> computeHydroLoads
             l.area += a;
             areaMoment += a * r;
         }
-        sumOverProcesses(l, areaMoment);
+        Pstream::sumEach({&l.pressureForce, &l.viscousForce, &l.pressureMoment, &l.viscousMoment, &areaMoment},
+                         {&l.power, &l.area});
         l.centroid = l.area > 0 ? areaMoment / l.area : Vector{};
         if (frames)
         {

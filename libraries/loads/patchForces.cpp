@@ -67,11 +67,7 @@ ForceAndMoment patchForces
         }
     }
     // In a parallel run: the sums over every process's faces.
-    std::array<Vector*, 4> parts{&fm.pressureForce, &fm.viscousForce, &fm.pressureMoment, &fm.viscousMoment};
-    std::array<double, 12> values{};
-    for (std::size_t k = 0; k < parts.size(); ++k) for (int c = 0; c < 3; ++c) values[3 * k + std::size_t(c)] = (*parts[k])[c];
-    Pstream::sum(values);
-    for (std::size_t k = 0; k < parts.size(); ++k) for (int c = 0; c < 3; ++c) (*parts[k])[c] = values[3 * k + std::size_t(c)];
+    Pstream::sumEach({&fm.pressureForce, &fm.viscousForce, &fm.pressureMoment, &fm.viscousMoment});
     return fm;
 }
 

@@ -4,6 +4,8 @@
 #include "renumber.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <numeric>
 
 namespace aqua
@@ -146,7 +148,7 @@ void mergeCells(PolyMesh& mesh, const std::vector<label>& group)
 }
 
 
-ThinCellMerge mergeThinCells(PolyMesh& mesh, double minThicknessRatio, int maxPasses)
+ThinCellMerge mergeThinCells(PolyMesh& mesh, double minThicknessRatio, double maxNonOrthogonality, int maxPasses)
 {
     ThinCellMerge result;
     for (int pass = 0; pass < maxPasses; ++pass)
@@ -200,6 +202,38 @@ ThinCellMerge mergeThinCells(PolyMesh& mesh, double minThicknessRatio, int maxPa
                 }
             }
         };
+        // Whether the merged cell's faces with the cells outside stay below maxNonOrthogonality
+        // (or below the largest angle they have now, if that is larger). The merged cell's centre
+        // is the volume-weighted mean of its cells' centres, which is OpenFOAM's cell centre of
+        // the polyhedron (its pyramid decomposition is exact for triangular faces).
+        const double cosLimitDefault = std::cos(maxNonOrthogonality * std::numbers::pi / 180);
+        const auto keepsNonOrthogonality = [&](const std::vector<label>& cells)
+        {
+            double volume = 0;
+            Vector centre{};
+            for (const label x : cells)
+            {
+                volume += geo.cellVolumes[std::size_t(x)];
+                centre += geo.cellVolumes[std::size_t(x)] * geo.cellCentres[std::size_t(x)];
+            }
+            centre /= volume;
+            double worstBefore = 1, worstAfter = 1;      // smallest cosines
+            for (const label x : cells)
+            {
+                for (label i = cf.start[std::size_t(x)]; i < cf.start[std::size_t(x) + 1]; ++i)
+                {
+                    const label f = cf.faces[std::size_t(i)];
+                    const label y = otherCell(mesh, f, x);
+                    if (std::find(cells.begin(), cells.end(), y) != cells.end()) continue;
+                    const Vector S = mesh.owner[std::size_t(f)] == x ? geo.faceAreas[std::size_t(f)] : -geo.faceAreas[std::size_t(f)];
+                    const Vector& cy = geo.cellCentres[std::size_t(y)];
+                    const Vector before = cy - geo.cellCentres[std::size_t(x)], after = cy - centre;
+                    worstBefore = std::min(worstBefore, dot(before, S) / (mag(before) * mag(S)));
+                    worstAfter = std::min(worstAfter, dot(after, S) / (mag(after) * mag(S)));
+                }
+            }
+            return worstAfter >= std::min(cosLimitDefault, worstBefore);
+        };
         label merged = 0;
         for (const label c : thin)
         {
@@ -218,7 +252,7 @@ ThinCellMerge mergeThinCells(PolyMesh& mesh, double minThicknessRatio, int maxPa
                 const label n = otherCell(mesh, f, c);
                 if (locked[std::size_t(n)]) continue;
                 std::vector<label> cells = mergeGroup(c, n);
-                if (cells.empty()) continue;
+                if (cells.empty() || !keepsNonOrthogonality(cells)) continue;
                 for (const label x : cells)
                 {
                     group[std::size_t(x)] = n;

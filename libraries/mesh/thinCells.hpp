@@ -14,8 +14,10 @@
 // cell. When the merged cell would share two faces with a cell outside (which the
 // upper-triangular face order forbids; a sliver and its neighbour often have a common
 // neighbour, the three cells around an edge), that cell joins the merge too, up to 6 cells
-// in all; beyond that the thin cell tries its next neighbour, and one that cannot be merged
-// is reported. Points do not move; the boundary is unchanged.
+// in all; beyond that, or when the merged cell's faces would be more non-orthogonal than
+// allowed (merging a sliver moves the centre of its neighbour: measured, 93 degrees unguarded
+// on a 1M-cell mesh), the thin cell tries its next neighbour, and one that cannot be merged is
+// reported. Points do not move; the boundary is unchanged.
 #pragma once
 
 #include "polyMesh.hpp"
@@ -50,7 +52,10 @@ struct ThinCellMerge
 
 //- Merge the cells thinner than minThicknessRatio times their thickest neighbour, in passes
 //  (a cell merged in one pass is not touched again in it) until none is left or a pass
-//  merges nothing (at most `maxPasses`).
-ThinCellMerge mergeThinCells(PolyMesh& mesh, double minThicknessRatio, int maxPasses = 10);
+//  merges nothing (at most `maxPasses`). A merge that would raise the non-orthogonality of a
+//  face of the merged cell above maxNonOrthogonality degrees (or above the largest it has
+//  before, if that is larger) is not made.
+ThinCellMerge mergeThinCells(PolyMesh& mesh, double minThicknessRatio, double maxNonOrthogonality = 70,
+                             int maxPasses = 10);
 
 } // namespace aqua

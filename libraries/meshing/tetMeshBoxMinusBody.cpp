@@ -247,10 +247,15 @@ void restoreBoundary(C3t3& c3t3, const Domain& domain, const OnBoundary& on, con
         // interior points. refine_mesh_3 clears and rebuilds the complex's cells and facets
         // from the triangulation before it refines, so the cells the removals make are given
         // their subdomains there.
+        // Thousands of such points (ODT stopped by optimisationTime in its first iterations: 25,000
+        // and 50,000 of a 1M-cell mesh's) are most of the surface's points, barely moved: removed,
+        // they would leave a coarse, badly shaped surface (measured: non-orthogonality 88 degrees);
+        // those are made interior, as before.
+        const bool remove = off.size() <= std::max<std::size_t>(100, c3t3.triangulation().number_of_vertices() / 1000);
         std::size_t removed = 0;
         for (const auto& v : off)
         {
-            if (c3t3.in_dimension(v) == 2 || c3t3.in_dimension(v) == 3)
+            if (remove && (c3t3.in_dimension(v) == 2 || c3t3.in_dimension(v) == 3))
             {
                 c3t3.triangulation().remove(v);
                 ++removed;

@@ -61,6 +61,20 @@ std::vector<std::pair<label, double>> patchAreas(const PolyMesh& mesh)
     return r;
 }
 
+//- Largest non-orthogonality of the internal faces (degrees), as checkMesh.
+double maxNonOrthogonality(const PolyMesh& mesh)
+{
+    const MeshGeometry g = mesh.geometry();
+    double worst = 0;
+    for (std::size_t f = 0; f < mesh.neighbour.size(); ++f)
+    {
+        const Vector d = g.cellCentres[std::size_t(mesh.neighbour[f])] - g.cellCentres[std::size_t(mesh.owner[f])];
+        const double c = std::clamp(dot(d, g.faceAreas[f]) / (mag(d) * mag(g.faceAreas[f])), -1.0, 1.0);
+        worst = std::max(worst, std::acos(c) * 180 / M_PI);
+    }
+    return worst;
+}
+
 } // namespace
 
 TEST(ThinCells, thicknessIsVolumeOverFaceArea)
@@ -147,6 +161,7 @@ TEST(ThinCells, thinTetrahedraAreMergedWithoutDuplicateFaces)
     const auto before = thicknessRatios(mesh, mesh.geometry());
     const auto nThin = std::count_if(before.begin(), before.end(), [](double x) { return x < 0.1; });
     ASSERT_GT(nThin, 0);
+    const double nonOrthBefore = maxNonOrthogonality(mesh);
 
     const ThinCellMerge r = mergeThinCells(mesh, 0.1);
     EXPECT_GT(r.nMerged, 0);
@@ -158,7 +173,11 @@ TEST(ThinCells, thinTetrahedraAreMergedWithoutDuplicateFaces)
     const auto after = thicknessRatios(mesh, mesh.geometry());
     EXPECT_EQ(std::count_if(after.begin(), after.end(), [](double x) { return x < 0.1; }), r.nLeft);
     EXPECT_EQ(std::size_t(r.nLeft), r.leftAt.size());
+    // No merge raises a face's non-orthogonality above 70 degrees (or above the worst before)
+    const double nonOrthAfter = maxNonOrthogonality(mesh);
+    EXPECT_LE(nonOrthAfter, std::max(70.0, nonOrthBefore) + 1e-9);
     std::cout << "[ measured ] " << nThin << " thin tetrahedra of " << nBefore << ": " << r.nMerged << " merged (" << r.nRemoved << " cells fewer), "
-              << r.nLeft << " left; smallest ratio " << r.worstRatioBefore << " -> " << r.worstRatioAfter << '\n';
+              << r.nLeft << " left; smallest ratio " << r.worstRatioBefore << " -> " << r.worstRatioAfter
+              << "; max non-orthogonality " << nonOrthBefore << " -> " << nonOrthAfter << " deg\n";
     for (const double v : mesh.geometry().cellVolumes) EXPECT_GT(v, 0);
 }
