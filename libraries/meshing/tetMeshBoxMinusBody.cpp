@@ -247,15 +247,20 @@ void restoreBoundary(C3t3& c3t3, const Domain& domain, const OnBoundary& on, con
         // interior points. refine_mesh_3 clears and rebuilds the complex's cells and facets
         // from the triangulation before it refines, so the cells the removals make are given
         // their subdomains there.
-        // Thousands of such points (ODT stopped by optimisationTime in its first iterations: 25,000
-        // and 50,000 of a 1M-cell mesh's) are most of the surface's points, barely moved: removed,
-        // they would leave a coarse, badly shaped surface (measured: non-orthogonality 88 degrees);
-        // those are made interior, as before.
-        const bool remove = off.size() <= std::max<std::size_t>(100, c3t3.triangulation().number_of_vertices() / 1000);
+        // Thousands of such points: ODT stopped by optimisationTime in its first iterations (25,000
+        // to 51,000 of a 1M-cell mesh's with 10 s). Neither repair makes a usable mesh of that
+        // (measured, removed: non-orthogonality 88-93 degrees; made interior and refined around:
+        // 88 degrees and cells 1/3,600 of their neighbours' thickness): say so.
+        if (off.size() > std::max<std::size_t>(100, c3t3.triangulation().number_of_vertices() / 1000))
+        {
+            log << "Warning: " << stage << " left " << off.size() << " of the " << c3t3.triangulation().number_of_vertices()
+                << " points off the boundary: an optimisationTime too short for this mesh stops it before its first\n"
+                   "    iterations end, and the mesh will have badly shaped cells at the body; raise optimisationTime or set it to 0\n";
+        }
         std::size_t removed = 0;
         for (const auto& v : off)
         {
-            if (remove && (c3t3.in_dimension(v) == 2 || c3t3.in_dimension(v) == 3))
+            if (c3t3.in_dimension(v) == 2 || c3t3.in_dimension(v) == 3)
             {
                 c3t3.triangulation().remove(v);
                 ++removed;
