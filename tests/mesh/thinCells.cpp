@@ -4,6 +4,7 @@
 #include "thinCells.hpp"
 
 #include "boxMesh.hpp"
+#include "meshCheck.hpp"
 #include "tetMesh.hpp"
 
 #include <gtest/gtest.h>
@@ -61,18 +62,10 @@ std::vector<std::pair<label, double>> patchAreas(const PolyMesh& mesh)
     return r;
 }
 
-//- Largest non-orthogonality of the internal faces (degrees), as checkMesh.
+//- Largest non-orthogonality of the internal faces (degrees), checkMesh's.
 double maxNonOrthogonality(const PolyMesh& mesh)
 {
-    const MeshGeometry g = mesh.geometry();
-    double worst = 0;
-    for (std::size_t f = 0; f < mesh.neighbour.size(); ++f)
-    {
-        const Vector d = g.cellCentres[std::size_t(mesh.neighbour[f])] - g.cellCentres[std::size_t(mesh.owner[f])];
-        const double c = std::clamp(dot(d, g.faceAreas[f]) / (mag(d) * mag(g.faceAreas[f])), -1.0, 1.0);
-        worst = std::max(worst, std::acos(c) * 180 / M_PI);
-    }
-    return worst;
+    return checkMeshQuality(mesh, mesh.geometry()).maxNonOrth;
 }
 
 } // namespace
