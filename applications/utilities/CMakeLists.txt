@@ -32,4 +32,4 @@ foreach(app decomposeCase reconstructCase)
 endforeach()
 
 add_executable(mapCaseFields mapCaseFields/mapCaseFields.cpp)
-target_link_libraries(mapCaseFields PRIVATE aquaFiniteVolume)
+target_link_libraries(mapCaseFields PRIVATE aquaSkinning)

@@ -127,7 +127,21 @@ MapCaseFieldsResult mapCaseFields(const MapCaseFieldsOptions& opt, std::ostream&
     const FvMesh source(readMeshAt(opt.sourceCase, sourceDir, log));
     log << "Target: " << opt.targetCase.string() << ", output time " << outputName << ", boundary conditions from "
         << boundaryDir.string() << '\n';
-    FvMesh target(readMeshAt(opt.targetCase, result.outputDir, log));
+    PolyMesh targetMesh = readMeshAt(opt.targetCase, result.outputDir, log);
+    std::vector<Vector> placedPoints;
+    if (!fs::exists(result.outputDir / "polyMesh/points", ec))
+    {
+        // A moving target without the output time's points: its own motion's at that time
+        if (const auto motion = readMeshMotion(opt.targetCase, targetMesh, opt.motionFactories))
+        {
+            placedPoints.resize(targetMesh.points.size());
+            motion->placePoints(std::stod(outputName), placedPoints);
+            targetMesh.points = placedPoints;
+            result.pointsPlaced = true;
+            log << "    points placed at t = " << outputName << " s by " << motion->description() << '\n';
+        }
+    }
+    FvMesh target(std::move(targetMesh));
     target.setSchemes(FvSchemes(readDictionary(opt.targetCase / "system/fvSchemes")));
     if (sortedPatchNames(source.polyMesh()) != sortedPatchNames(target.polyMesh()))
     {
@@ -291,8 +305,10 @@ MapCaseFieldsResult mapCaseFields(const MapCaseFieldsOptions& opt, std::ostream&
     for (const auto& v : vectors) v.write(dir.path(), wopts);
     if (phi) phi->write(dir.path(), wopts);
     if (Uf) Uf->write(dir.path(), wopts);
+    if (result.pointsPlaced) writeMovedPoints(dir.path(), placedPoints, wopts);
     dir.commit();
-    log << "Written " << result.outputDir.string() << ": " << joined(result.mapped) << '\n';
+    log << "Written " << result.outputDir.string() << ": " << joined(result.mapped)
+        << (result.pointsPlaced ? " and polyMesh/points" : "") << '\n';
     return result;
 }
 

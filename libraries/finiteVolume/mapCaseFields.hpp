@@ -4,7 +4,11 @@
 //  - Source: <source>/<time>/ with the mesh of <source>/constant/polyMesh, its points
 //    replaced by <source>/<time>/polyMesh/points when the source mesh moves.
 //  - Target mesh: <target>/constant/polyMesh, its points replaced by
-//    <target>/<output time>/polyMesh/points when that file exists (kept in the output).
+//    <target>/<output time>/polyMesh/points when that file exists (kept in the output);
+//    otherwise, when the target's constant/dynamicMeshDict moves its mesh (meshMotion.hpp,
+//    with `motionFactories` for motions outside this library, such as skinnedMotion), by
+//    its motion's points at the output time, which are written with the fields: the
+//    solver continuing from that time starts on the mesh the fields were mapped to.
 //  - Boundary conditions: the target's field files in <target>/<boundaryTime>/ (default 0),
 //    as OpenFOAM's mapFields keeps the target's boundaryField: a field missing there is not
 //    mapped (named in the log), or an error when it was asked for by name.
@@ -20,6 +24,7 @@
 
 #include "fluxProjection.hpp"
 #include "mapFields.hpp"
+#include "meshMotion.hpp"
 
 #include <filesystem>
 #include <iosfwd>
@@ -40,12 +45,14 @@ struct MapCaseFieldsOptions
     MapOrder order = MapOrder::second;
     bool overwrite = false;
     double fluxTolerance = 1e-12;       // the pcorr solver's tolerance (relTol 0)
+    MeshMotionFactories motionFactories; // dynamicFvMesh choices beyond finiteVolume's own
 };
 
 struct MapCaseFieldsResult
 {
     std::filesystem::path outputDir;
     std::vector<std::string> mapped;    // the fields written (phi, Uf included)
+    bool pointsPlaced = false;          // the target's points placed by its motion and written
     CellAddressing addressing;
     bool fluxProjected = false;
     FluxProjection flux;                // when fluxProjected

@@ -3,6 +3,9 @@
 #include "error.hpp"
 #include "kinematicsSettings.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace aqua
 {
 
@@ -172,6 +175,20 @@ std::array<Pose, nSegments> restPoses(const Skeleton& s)
     const Vector3d Yh = unitAxis(s.wrist - s.handEnd, s, "wrist and hand-end");
     M[3] = frame(s.handEnd, Yh, perpendicular(Zf, Yh));
     return M;
+}
+
+Vector3d shoulderProximalReference(const Skeleton& s)
+{
+    const Vector3d up = restPoses(s)[0].topLeftCorner<3, 3>().col(1).normalized();
+    const Vector3d humerus = (s.elbow - s.shoulder).normalized();
+    const Vector3d toOrigin = s.thoraxOrigin - s.shoulder;
+    const double below = std::asin(std::clamp(-humerus.dot(up), 0.0, 1.0));   // rad below the horizontal
+    const Vector3d horizontal = toOrigin - toOrigin.dot(up) * up;
+    if (below <= 0 || horizontal.norm() < 1e-6 * toOrigin.norm()) return s.thoraxOrigin;
+    const double pi = std::acos(-1.0);
+    const double turn = std::min(3.5 * below, 67 * pi / 180);
+    const double rise = std::atan2(toOrigin.dot(up), horizontal.norm()) - turn;   // IJ's direction, turned down
+    return s.shoulder + toOrigin.norm() * (std::cos(rise) * horizontal.normalized() + std::sin(rise) * up);
 }
 
 } // namespace aqua

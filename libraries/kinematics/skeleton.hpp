@@ -65,6 +65,18 @@ Skeleton readSkeleton(const Dictionary& dict);
 //- The rest-pose segment frames, indexed by Segment.
 std::array<Pose, nSegments> restPoses(const Skeleton& skeleton);
 
+//- Where the trunk is seen from the shoulder, for the shoulder's proximal bone direction (the
+//  cut plane between thorax and upper arm, bodySegments.hpp; the shoulder's influence ratio,
+//  boneWeights.hpp): the thorax origin (IJ) while the humerus points at or above the
+//  horizontal (the thorax frame's X-Z plane of restPoses()). Below it, the direction from the
+//  shoulder to IJ is turned down the trunk, in the vertical plane through it, by 3.5 times the
+//  humerus' angle below the horizontal, up to 67 degrees (reached 19 degrees below it): with
+//  IJ's direction, the plane bisecting it and the humerus of a lowered arm runs down through
+//  the trunk's side, which the arm's patch then takes (measured, rest poses 40-70 degrees of
+//  elevation: the lower trunk's front on the upper arm's patch, 4 times its volume).
+//  Returned at IJ's distance from the shoulder (m).
+Vector3d shoulderProximalReference(const Skeleton& skeleton);
+
 //- The entries of constant/skeleton for `skeleton` (joints as `name { centre (...); }`, and
 //  the segments block when it has frames).
 Dictionary skeletonDictionary(const Skeleton& skeleton);

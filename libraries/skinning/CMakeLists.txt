@@ -12,9 +12,10 @@ add_library(aquaSkinning
     dualQuaternion.cpp
     harmonicWeights.cpp
     motionFiles.cpp
+    skinnedMeshMotion.cpp
     skinnedMotion.cpp
     settingsChecks.cpp
     skinWeights.cpp
 )
 target_include_directories(aquaSkinning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(aquaSkinning PUBLIC aquaMesh aquaKinematics Eigen3::Eigen ${CHOLMOD_LIBRARY})
+target_link_libraries(aquaSkinning PUBLIC aquaMesh aquaFiniteVolume aquaKinematics Eigen3::Eigen ${CHOLMOD_LIBRARY})

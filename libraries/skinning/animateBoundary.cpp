@@ -21,18 +21,42 @@ void AnimateBoundarySettings::print(std::ostream& os) const
     os << "animateBoundary:\n"
        << "    skinBlending " << blendMethodName(skinBlending) << ", volumeBlending " << blendMethodName(volumeBlending) << '\n'
        << "    kinematics " << kinematics << '\n'
-       << "    checkEvery " << checkEvery << " frame(s), maxNonOrthogonality " << maxNonOrthogonality << " deg\n"
+       << "    checkEvery " << checkEvery << " frame(s), maxNonOrthogonality " << maxNonOrthogonality << " deg\n";
+    if (!checkTimes.empty())
+    {
+        os << "    checkTimes";
+        for (std::size_t i = 0; i < checkTimes.size(); i += 2) os << " [" << checkTimes[i] << ", " << checkTimes[i + 1] << ']';
+        os << " s\n";
+    }
+    os
        << "    preview rate " << previewRate << " Hz\n";
 }
 
 AnimateBoundarySettings readAnimateBoundarySettings(const Dictionary& dict)
 {
-    checkKeywords(dict, {"skinBlending", "volumeBlending", "kinematics", "checkEvery", "maxNonOrthogonality", "preview"});
+    checkKeywords(dict, {"skinBlending", "volumeBlending", "kinematics", "checkEvery", "checkTimes", "maxNonOrthogonality", "preview"});
     AnimateBoundarySettings s;
     if (const Entry* e = dict.find("skinBlending")) s.skinBlending = blendMethod(e->get<std::string>(), e->where(), "skinBlending");
     if (const Entry* e = dict.find("volumeBlending")) s.volumeBlending = blendMethod(e->get<std::string>(), e->where(), "volumeBlending");
     s.kinematics = dict.getOrDefault<std::string>("kinematics", s.kinematics);
     s.checkEvery = static_cast<int>(boundedDouble(dict, "checkEvery", 1, 1, 1e9, "frames"));
+    if (const Entry* e = dict.find("checkTimes"))
+    {
+        s.checkTimes = e->get<std::vector<double>>();
+        if (s.checkTimes.empty() || s.checkTimes.size() % 2 != 0)
+        {
+            e->fail("checkTimes needs pairs of times (s): (start end) or (start1 end1 start2 end2 ...), got "
+                    + std::to_string(s.checkTimes.size()) + " numbers");
+        }
+        for (std::size_t i = 1; i < s.checkTimes.size(); ++i)
+        {
+            if (!(s.checkTimes[i] >= s.checkTimes[i - 1]))
+            {
+                e->fail("checkTimes must not decrease: " + std::to_string(s.checkTimes[i]) + " s after "
+                        + std::to_string(s.checkTimes[i - 1]) + " s");
+            }
+        }
+    }
     s.maxNonOrthogonality = boundedDouble(dict, "maxNonOrthogonality", 85, 0, 90, "deg");
     if (dict.found("preview"))
     {
@@ -116,6 +140,38 @@ void writeQualityTable(const std::filesystem::path& file, const std::vector<Fram
 
 } // namespace
 
+namespace
+{
+
+//- t (s) inside one of the windows (pairs of start and end times); true when there are none
+bool insideWindows(double t, const std::vector<double>& windows)
+{
+    if (windows.empty()) return true;
+    for (std::size_t i = 0; i + 1 < windows.size(); i += 2)
+    {
+        const double tol = 1e-9 * std::max(1.0, std::abs(windows[i + 1]));
+        if (t >= windows[i] - tol && t <= windows[i + 1] + tol) return true;
+    }
+    return false;
+}
+
+} // namespace
+
+std::vector<std::size_t> framesToCheck(const std::vector<double>& times, const AnimateBoundarySettings& settings)
+{
+    std::vector<std::size_t> selected;
+    for (std::size_t k = 0; k < times.size(); ++k) if (insideWindows(times[k], settings.checkTimes)) selected.push_back(k);
+    if (selected.empty())
+    {
+        throw FatalError("No frame of the motion (" + std::to_string(times.front()) + " to " + std::to_string(times.back())
+                         + " s) is inside checkTimes of animateBoundaryDict");
+    }
+    std::vector<std::size_t> frames;
+    for (std::size_t n = 0; n < selected.size(); n += static_cast<std::size_t>(settings.checkEvery)) frames.push_back(selected[n]);
+    if (frames.back() != selected.back()) frames.push_back(selected.back());
+    return frames;
+}
+
 std::vector<FrameQuality> checkMotionQuality
 (
     const PolyMesh& meshIn,
@@ -129,9 +185,7 @@ std::vector<FrameQuality> checkMotionQuality
     const std::vector<double> restVolumes = mesh.geometry().cellVolumes;
     std::vector<Vector> points(motion.nPoints());
     std::vector<FrameQuality> rows;
-    std::vector<std::size_t> frames;
-    for (std::size_t k = 0; k < motion.nFrames(); k += static_cast<std::size_t>(settings.checkEvery)) frames.push_back(k);
-    if (frames.back() != motion.nFrames() - 1) frames.push_back(motion.nFrames() - 1);
+    const std::vector<std::size_t> frames = framesToCheck(motion.frameTimes(), settings);
     Progress progress(log, "Mesh quality over the motion");
     FrameQuality worst;
     for (std::size_t n = 0; n < frames.size(); ++n)
@@ -185,7 +239,8 @@ void writeBodyPreview
     const SkinnedMotion& motion,
     double rate,
     const std::filesystem::path& outDir,
-    std::ostream& log
+    std::ostream& log,
+    const std::vector<double>& checkTimes
 )
 {
     if (rate <= 0) return;
@@ -211,7 +266,14 @@ void writeBodyPreview
             }
         }
     }
-    const std::size_t nTimes = static_cast<std::size_t>(std::floor((motion.endTime() - motion.startTime()) * rate + 1e-9)) + 1;
+    std::vector<double> times;
+    const std::size_t nAll = static_cast<std::size_t>(std::floor((motion.endTime() - motion.startTime()) * rate + 1e-9)) + 1;
+    for (std::size_t i = 0; i < nAll; ++i)
+    {
+        const double t = motion.startTime() + static_cast<double>(i) / rate;
+        if (insideWindows(t, checkTimes)) times.push_back(t);
+    }
+    const std::size_t nTimes = times.size();
     AtomicDirectory out(outDir);
     std::vector<Vector> points(motion.nPoints());
     std::ostringstream series;
@@ -219,7 +281,7 @@ void writeBodyPreview
     Progress progress(log, "Body preview");
     for (std::size_t i = 0; i < nTimes; ++i)
     {
-        const double t = motion.startTime() + static_cast<double>(i) / rate;
+        const double t = times[i];
         motion.placePoints(t, points);
         const std::string name = "body_" + std::to_string(i) + ".vtk";
         writeFileAtomically(out.path() / name, [&](std::ostream& os)

@@ -16,6 +16,7 @@
 //     volumeBlending   screw;             // other points: screw | dualQuaternion | linear
 //     kinematics       "constant/kinematics";
 //     checkEvery       1;                 // check the mesh at every n-th frame (and the last)
+//     checkTimes       (0 0.5 1.5 2);     // s: only the frames in [0, 0.5] and [1.5, 2]
 //     maxNonOrthogonality 85;             // deg: a frame above it is reported (a warning)
 //     preview          { rate 25; }       // Hz of the body-surface preview; 0: none
 //
@@ -48,6 +49,7 @@ struct AnimateBoundarySettings
     BlendMethod volumeBlending = BlendMethod::screw;
     std::string kinematics = "constant/kinematics";
     int checkEvery = 1;
+    std::vector<double> checkTimes;         // s: pairs (start end) of the checked windows; empty: all
     double maxNonOrthogonality = 85;        // deg
     double previewRate = 25;                // Hz
 
@@ -73,7 +75,11 @@ struct FrameQuality
 //- The quality of `mesh` with its points at `points`; `restVolumes` the rest cell volumes.
 FrameQuality frameQuality(PolyMesh& mesh, const std::vector<Vector>& points, const std::vector<double>& restVolumes);
 
-//- Check every `checkEvery`-th frame of `motion` on `mesh` (and the last), writing
+//- The frames to check: those inside the windows of `checkTimes` (all when it is empty),
+//  every `checkEvery`-th of them and the last. None is a FatalError.
+std::vector<std::size_t> framesToCheck(const std::vector<double>& frameTimes, const AnimateBoundarySettings& settings);
+
+//- Check the framesToCheck() of `motion` on `mesh`, writing
 //  quality.dat into `outDir` as it goes; throws FatalError at the first inverted cell.
 std::vector<FrameQuality> checkMotionQuality
 (
@@ -85,7 +91,8 @@ std::vector<FrameQuality> checkMotionQuality
 );
 
 //- The body surface (the faces of `bodyPatches`) at the times startTime + i / rate (Hz) up to
-//  endTime: legacy VTK polydata files and body.vtk.series (ParaView plays it) in `outDir`.
+//  endTime that are inside the windows of `checkTimes` (pairs of start and end times, s;
+//  empty: all): legacy VTK polydata files and body.vtk.series (ParaView plays it) in `outDir`.
 void writeBodyPreview
 (
     const PolyMesh& mesh,
@@ -93,7 +100,8 @@ void writeBodyPreview
     const SkinnedMotion& motion,
     double rate,
     const std::filesystem::path& outDir,
-    std::ostream& log
+    std::ostream& log,
+    const std::vector<double>& checkTimes = {}
 );
 
 } // namespace aqua

@@ -52,8 +52,10 @@ std::vector<double> boneWeights
     AQUA_CHECK(p.blendRadius > 0 && p.limitAngle >= 0, "a positive blend radius");
     const Vector O = toVector(sk.thoraxOrigin), S = toVector(sk.shoulder), E = toVector(sk.elbow),
                  W = toVector(sk.wrist), H = toVector(sk.handEnd);
-    // joint k (0 shoulder, 1 elbow, 2 wrist) between segments k (proximal) and k + 1 (distal)
-    const Joint joints[3] = {{S, E, O, 0}, {E, W, S, 1}, {W, H, E, 2}};
+    // joint k (0 shoulder, 1 elbow, 2 wrist) between segments k (proximal) and k + 1 (distal);
+    // the shoulder's proximal bone points at the trunk: IJ, lowered with a lowered arm (skeleton.hpp)
+    const Vector trunk = toVector(shoulderProximalReference(sk));
+    const Joint joints[3] = {{S, E, trunk, 0}, {E, W, S, 1}, {W, H, E, 2}};
     // bone [p, q] of segments 1..3
     const Vector boneStart[4] = {O, S, E, W}, boneEnd[4] = {S, E, W, H};
 

@@ -45,7 +45,8 @@ SegmentChain segmentChain(const Skeleton& s)
     const Vector ij = toVector(s.thoraxOrigin), gh = toVector(s.shoulder), el = toVector(s.elbow),
                  wr = toVector(s.wrist), tip = toVector(s.handEnd);
     SegmentChain c;
-    c.joints[0] = bisectorPlane("shoulder", ij, gh, el, "thorax origin, shoulder and elbow");
+    // the trunk's direction from the shoulder: IJ's, lowered with a lowered arm (skeleton.hpp)
+    c.joints[0] = bisectorPlane("shoulder", toVector(shoulderProximalReference(s)), gh, el, "thorax origin, shoulder and elbow");
     c.joints[1] = bisectorPlane("elbow", gh, el, wr, "shoulder, elbow and wrist");
     c.joints[2] = bisectorPlane("wrist", el, wr, tip, "elbow, wrist and hand-end");
     c.distalTip = tip;

@@ -3,8 +3,9 @@
 // centres of buoyancy (constant/segmentVolumes).
 //
 // Each joint j (shoulder, elbow, wrist) has a plane through its centre whose normal bisects
-// the proximal and distal bone directions (shoulder: IJ -> GH and GH -> elbow; elbow: the
-// humerus and the forearm; wrist: the forearm and the hand), pointing distally. The part of
+// the proximal and distal bone directions (shoulder: from the trunk, shoulderProximalReference()
+// of skeleton.hpp (IJ, lowered with a lowered arm), to GH and GH -> elbow; elbow: the humerus
+// and the forearm; wrist: the forearm and the hand), pointing distally. The part of
 // the body distal to joint j is the piece of the solid on the plane's positive side that
 // holds the hand: on the surface, the triangles reached from the one nearest the hand's tip
 // across edges that touch the positive side (a plane may cut the body elsewhere too, e.g. the

@@ -10,6 +10,7 @@
 #include "fluxProjection.hpp"
 #include "mapCaseFields.hpp"
 #include "meshMotion.hpp"
+#include "pointsFile.hpp"
 #include "tetMesh.hpp"
 
 #include <gtest/gtest.h>
@@ -305,6 +306,41 @@ TEST(MapCaseFields, movingSourcePointsAreUsed)
     FvMesh target(FvMesh::read(tmp / "target"));
     const VolScalarField p = VolScalarField::read("p", target, tmp / "target/0.5");
     for (std::size_t c = 0; c < p.internal().size(); ++c) ASSERT_NEAR(p.internal()[c], linearScalar(target.C()[c]), 1e-12);
+}
+
+TEST(MapCaseFields, movingTargetGetsItsMotionsPointsAtTheOutputTime)
+{
+    // The target box (x in [-0.2, 0.8]) moves at (0.4 0 0) m/s (solidBody linearMotion): at
+    // 0.5 s it covers the source's x in [0, 1]; the fields are mapped onto the moved cells and
+    // the moved points written with them, for the solver that continues from there.
+    TempDir tmp;
+    writeBoxCase(tmp / "source", box({0, 0, 0}, {1, 0.8, 0.6}, 5, 4, 3), "0.5");
+    const BoxMeshSpec spec = box({-0.2, 0, 0}, {0.8, 0.8, 0.6}, 6, 5, 4);
+    writeBoxCase(tmp / "target", spec);
+    test::writeText(tmp / "target/constant/dynamicMeshDict",
+                    "FoamFile { version 2.0; format ascii; class dictionary; object dynamicMeshDict; }\n"
+                    "dynamicFvMesh dynamicMotionSolverFvMesh;\nmotionSolver solidBody;\n"
+                    "solidBodyMotionFunction linearMotion;\nlinearMotionCoeffs { velocity (0.4 0 0); }\n");
+    std::ostringstream log;
+    const MapCaseFieldsResult r = mapCaseFields(options(tmp), log);
+    EXPECT_TRUE(r.pointsPlaced);
+    EXPECT_NE(log.str().find("points placed at t = 0.5 s"), std::string::npos) << log.str();
+    EXPECT_EQ(r.addressing.nOutside, 0) << log.str();
+    const std::vector<Vector> points = readPolyMeshPoints(tmp / "target/0.5/polyMesh/points");
+    const PolyMesh rest = tetBox(spec);
+    ASSERT_EQ(points.size(), rest.points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) ASSERT_LT(mag(points[i] - rest.points[i] - Vector{0.2, 0, 0}), 1e-12);
+    PolyMesh moved = rest;
+    moved.points = points;
+    const FvMesh target{std::move(moved)};
+    const VolScalarField p = VolScalarField::read("p", target, tmp / "target/0.5");
+    for (std::size_t c = 0; c < p.internal().size(); ++c) ASSERT_NEAR(p.internal()[c], linearScalar(target.C()[c]), 1e-12);
+
+    // Points already at the output time are used as they are, not placed again.
+    MapCaseFieldsOptions o = options(tmp);
+    o.overwrite = true;
+    const MapCaseFieldsResult again = mapCaseFields(o, log);
+    EXPECT_FALSE(again.pointsPlaced);
 }
 
 TEST(MapCaseFields, badInputIsAClearError)

@@ -9,6 +9,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iostream>
+
 using namespace aqua;
 
 namespace
@@ -71,6 +76,47 @@ TEST(Mannequin, plausibleSizeAndSegments)
     const double s = dot(c - w, f - w) / magSqr(f - w);
     EXPECT_GT(s, 0.2);
     EXPECT_LT(s, 0.7);
+}
+
+TEST(Mannequin, segmentVolumesDoNotDependOnTheArmsPose)
+{
+    // The arm's segments are the same body parts in every rest pose: with the shoulder's plane
+    // bisecting the humerus and IJ's direction, a lowered arm's plane ran down through the
+    // trunk's side and the upper arm took the lower trunk's front (9.9 L at 60 degrees of
+    // elevation, measured); shoulderProximalReference() turns the trunk's direction down with it.
+    auto volumes = [](double elevationDeg)
+    {
+        MannequinParameters p;
+        p.elevation = elevationDeg * M_PI / 180;
+        const Mannequin m{p};
+        const TriSurface body = meshImplicitSurface(
+            ImplicitSurface{[&](const Vector& x) { return m.value(x); }, m.inside(), m.boundingRadius()}, 6000);
+        const BodySegments seg(body, segmentChain(m.skeleton()));
+        return std::array<double, 4>{seg.segments()[0].volume, seg.segments()[1].volume, seg.segments()[2].volume,
+                                     seg.segments()[3].volume};
+    };
+    const std::array<double, 4> rest = volumes(90);
+    for (const double e : {20.0, 40.0, 60.0, 75.0, 150.0, 180.0})
+    {
+        const std::array<double, 4> v = volumes(e);
+        std::cout << "elevation " << e << " deg: upper arm " << v[1] * 1e3 << " L, forearm " << v[2] * 1e3 << " L, hand "
+                  << v[3] * 1e3 << " L (90 deg: " << rest[1] * 1e3 << ", " << rest[2] * 1e3 << ", " << rest[3] * 1e3 << ")\n";
+        EXPECT_NEAR(v[1], rest[1], 0.1 * rest[1]) << e;
+        for (int s : {2, 3}) EXPECT_NEAR(v[std::size_t(s)], rest[std::size_t(s)], 0.05 * rest[std::size_t(s)]) << e << ' ' << s;
+    }
+    // IJ itself while the humerus is above the thorax's horizontal; at 90 degrees of elevation
+    // from the vertical the humerus is 1.6 degrees below it (the mannequin's thorax frame leans
+    // back 1.85 degrees), and IJ's direction turns by 3.5 times that
+    MannequinParameters raised;
+    raised.elevation = 120 * M_PI / 180;
+    const Skeleton up = Mannequin{raised}.skeleton();
+    EXPECT_EQ(shoulderProximalReference(up), up.thoraxOrigin);
+    const Skeleton sk = Mannequin{MannequinParameters{}}.skeleton();
+    const Vector3d a = sk.thoraxOrigin - sk.shoulder, b = shoulderProximalReference(sk) - sk.shoulder;
+    const double turn = std::acos(std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0)) * 180 / M_PI;
+    std::cout << "elevation 90 deg: the trunk's direction from the shoulder turned " << turn << " deg from IJ's\n";
+    EXPECT_LT(turn, 7.0);
+    EXPECT_NEAR(b.norm(), a.norm(), 1e-12);
 }
 
 TEST(Mannequin, landmarksOnTheSkinAndFramesAsMethodSays)

@@ -154,9 +154,44 @@ TEST(AnimateBoundary, SettingsErrors)
     EXPECT_NE(reason("skinBlending dqsx;").find("linear dualQuaternion screw"), std::string::npos);
     EXPECT_NE(reason("checkEvery 0;").find("out of range"), std::string::npos);
     EXPECT_NE(reason("preview { rte 3; }").find("Unknown keyword"), std::string::npos);
+    EXPECT_NE(reason("checkTimes (0 1 2);").find("pairs of times"), std::string::npos);
+    EXPECT_NE(reason("checkTimes (0 1 0.5 2);").find("must not decrease"), std::string::npos);
     const AnimateBoundarySettings s = readAnimateBoundarySettings(parseDictionary("volumeBlending linear;", "d"));
     EXPECT_EQ(s.volumeBlending, BlendMethod::linear);
     EXPECT_EQ(s.skinBlending, BlendMethod::dualQuaternion);
+}
+
+TEST(AnimateBoundary, CheckTimesSelectTheFramesOfTheirWindows)
+{
+    // Frames every 0.1 s from 0 to 2 s; windows [0.2, 0.5] and [1.5, 1.8], every second frame
+    // of them and the last.
+    std::vector<double> times;
+    for (int k = 0; k <= 20; ++k) times.push_back(0.1 * k);
+    AnimateBoundarySettings s = readAnimateBoundarySettings(parseDictionary("checkTimes (0.2 0.5 1.5 1.8); checkEvery 2;", "d"));
+    EXPECT_EQ(framesToCheck(times, s), (std::vector<std::size_t>{2, 4, 15, 17, 18}));
+    s.checkTimes.clear();
+    s.checkEvery = 7;
+    EXPECT_EQ(framesToCheck(times, s), (std::vector<std::size_t>{0, 7, 14, 20}));
+    s.checkTimes = {2.5, 3};
+    EXPECT_THROW(framesToCheck(times, s), FatalError);
+
+    // The motion that folds the mesh at its last frames passes when only the first are checked.
+    ArmCase c;
+    const SkinnedMotion motion(c.mesh.points, c.W, motionFrames(test::armRotation(c.sk, 2.97, 4), c.sk));
+    AnimateBoundarySettings first;
+    first.checkTimes = {motion.frameTimes()[0], motion.frameTimes()[0]};
+    test::TempDir dir;
+    std::ostringstream log;
+    const auto rows = checkMotionQuality(c.mesh, motion, first, dir.path(), log);
+    ASSERT_EQ(rows.size(), 1u);
+    EXPECT_GT(rows[0].minVolume, 0);
+    // The preview of the same windows: of 0, 1/3, 2/3 and 1 s only the times in [0, 0.5] s.
+    std::vector<label> body;
+    for (const std::string& name : c.W.bodyPatches) body.push_back(c.mesh.findPatch(name));
+    writeBodyPreview(c.mesh, body, motion, 3, dir / "preview", log, {0, 0.5});
+    EXPECT_TRUE(std::filesystem::exists(dir / "preview/body_1.vtk"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "preview/body_2.vtk"));
+    EXPECT_NE(test::readText(dir / "preview/body.vtk.series").find("\"time\" : 0.333"), std::string::npos);
 }
 
 } // namespace

@@ -1,10 +1,12 @@
 // The swimming tutorial end to end on its tiny case (tutorials/swimming/scaption, Allrun -tiny:
-// about 9,500 cells, 100 solver steps over two cycles, kinematics at 1000 Hz): every step runs
-// and writes what the next one reads; the solver's loads tables hold one row per step at the
-// step's time; on land the shoulder's positive work over the analysed cycle is the arm's
-// potential-energy rise m g dh between the lowest and the highest elevation (constant angular
-// speed: the kinetic energy is the same at both; the sampled reversal costs about 2 h / T =
-// 0.2 % with h = 1 ms, T = 1 s); the power balance closes on land. The pressure picture is
+// about 9,200-9,600 cells on each of four meshes, rest poses 40, 60, 90 and 150 degrees
+// (system/bands), 334 solver steps over two cycles of 30-180 degrees in 13 segments, the flow
+// mapped from mesh to mesh at each of the 12 switches; kinematics at 1000 Hz): every step runs and writes what
+// the next one reads; the solver's loads tables, joined over the segments, hold one row per
+// step at the step's time; on land the shoulder's positive work over the analysed cycle is the
+// arm's potential-energy rise m g dh between the lowest and the highest elevation (constant
+// angular speed: the kinetic energy is the same at both; the sampled reversal costs about
+// 2 h / T = 0.06 % with h = 1 ms, T = 3.33 s); the power balance closes on land. The pressure picture is
 // made when pvbatch is there and skipped with a message when not; Allrun.sweep -collect, given
 // this run as its one speed, tabulates jointWork's values and the peak |M| of shoulder.dat.
 #include "armInverseDynamics.hpp"
@@ -41,15 +43,42 @@ TEST(scaptionTutorial, tinyCaseEndToEnd)
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("Allrun: done"), std::string::npos) << r.output;
 
-    // every step's log ends with End
-    for (const char* app : {"makeMannequin", "scanToMesh", "computeSkinWeights", "processKinematics",
-                            "animateBoundary", "pisoFoamLike", "inverseDynamics", "jointWork"})
+    // every step's log ends with End: the mesh of the first segment (rest 40) in the case, the
+    // others in bands/elevation<rest>; the solver's log per segment (log.pisoFoamLike.<start>),
+    // the mapping's per switch in its target (log.mapCaseFields.<time>)
+    const fs::path e60 = c / "bands/elevation60", e90 = c / "bands/elevation90", e150 = c / "bands/elevation150";
+    auto finished = [](const fs::path& log)
     {
-        const fs::path log = c / ("log." + std::string(app));
         ASSERT_TRUE(fs::exists(log)) << log;
-        EXPECT_NE(readText(log).find("\nEnd\n"), std::string::npos) << app;
+        EXPECT_NE(readText(log).find("\nEnd\n"), std::string::npos) << log;
+    };
+    for (const char* app : {"makeMannequin", "scanToMesh", "computeSkinWeights", "processKinematics", "animateBoundary"})
+    {
+        for (const fs::path& where : {c, e60, e90, e150}) finished(where / ("log." + std::string(app)));
     }
-    EXPECT_NE(readText(c / "log.pisoFoamLike").find("Selecting dynamicFvMesh: skinnedMotion"), std::string::npos);
+    finished(c / "log.inverseDynamics");
+    finished(c / "log.jointWork");
+    // the segments (start, case): up from 30 deg on the rest-40 mesh, at 55 deg on to the
+    // rest-60 one, at 84 to the rest-90, at 111 to the rest-150 up to 180 and back, and so on
+    // (each switch in the middle of two bands' overlap, rounded to the step)
+    const std::vector<std::pair<std::string, fs::path>> segments
+        {{"0", c}, {"0.28", e60}, {"0.6", e90}, {"0.9", e150}, {"2.44", e90}, {"2.72", e60}, {"3.04", c},
+         {"3.62", e60}, {"3.94", e90}, {"4.24", e150}, {"5.76", e90}, {"6.06", e60}, {"6.38", c}};
+    for (std::size_t i = 0; i < segments.size(); ++i)
+    {
+        const auto& [start, where] = segments[i];
+        const fs::path log = where / ("log.pisoFoamLike." + start);
+        finished(log);
+        EXPECT_NE(readText(log).find("Selecting dynamicFvMesh: skinnedMotion"), std::string::npos) << log;
+        if (i == 0) continue;
+        finished(where / ("log.mapCaseFields." + start));
+        EXPECT_NE(readText(where / ("log.mapCaseFields." + start)).find("points placed at t = " + start), std::string::npos);
+        for (const char* f : {"U", "p", "phi", "Uf", "polyMesh/points"})
+        {
+            EXPECT_TRUE(fs::exists(where / start / f)) << where / start / f;                 // mapped
+            EXPECT_TRUE(fs::exists(segments[i - 1].second / start / f)) << start << ' ' << f;   // written
+        }
+    }
 
     // what each step hands the next
     for (const char* f : {"constant/triSurface/body.stl", "constant/landmarks", "constant/skeleton",
@@ -59,7 +88,10 @@ TEST(scaptionTutorial, tinyCaseEndToEnd)
                           "constant/motion/motionProperties", "constant/motion/transforms.dat",
                           "postProcessing/animateBoundary/quality.dat",
                           "postProcessing/animateBoundary/preview/body.vtk.series",
-                          "1/U", "1/p", "1/phi", "1/polyMesh/points", "2/U", "2/polyMesh/points",
+                          "0.1/U", "0.1/p", "0.1/phi", "0.1/polyMesh/points", "6.68/U", "6.68/polyMesh/points",
+                          "bands/elevation150/constant/polyMesh/points", "bands/elevation150/constant/skinWeights",
+                          "bands/elevation150/constant/motion/transforms.dat",
+                          "bands/elevation150/postProcessing/animateBoundary/quality.dat",
                           "postProcessing/jointWork/summary.dat"})
     {
         EXPECT_TRUE(fs::exists(c / f)) << f;
@@ -77,21 +109,29 @@ TEST(scaptionTutorial, tinyCaseEndToEnd)
         }
     }
 
-    // the solver's loads: one row per step, at t = k deltaT, for every body patch
+    // the solver's loads, the segments' tables joined in time order (as inverseDynamics joins
+    // them): one row per step, at t = k deltaT, for every body patch
     const Dictionary control = readDictionary(c / "system/controlDict", c);
     const double deltaT = control.get<double>("deltaT");
-    const double endTime = control.get<double>("endTime");
+    const double endTime = control.get<double>("endTime");      // the last segment's
     const long nSteps = std::lround(endTime / deltaT);
-    ASSERT_GT(nSteps, 10);
+    ASSERT_EQ(nSteps, 334);                                     // 2 x 3.333 s, rounded up to a step
     for (const char* patch : {"thorax", "upperArm", "forearm", "hand", "body"})
     {
-        const NamedTable t = readNamedTable(c / "postProcessing/hydroLoads/0" / (std::string(patch) + ".dat"));
-        ASSERT_EQ(long(t.rows.size()), nSteps) << patch;
-        const std::size_t it = t.col("time [s]"), fx = t.col("force.x [N]");
+        std::vector<std::vector<double>> rows;
+        std::size_t it = 0, fx = 0;
+        for (const auto& segment : segments)
+        {
+            const NamedTable t = readNamedTable(c / "postProcessing/hydroLoads" / segment.first / (std::string(patch) + ".dat"));
+            it = t.col("time [s]");
+            fx = t.col("force.x [N]");
+            rows.insert(rows.end(), t.rows.begin(), t.rows.end());
+        }
+        ASSERT_EQ(long(rows.size()), nSteps) << patch;
         for (long k = 0; k < nSteps; ++k)
         {
-            EXPECT_NEAR(t.rows[std::size_t(k)][it], double(k + 1) * deltaT, 1e-9) << patch << " row " << k;
-            EXPECT_TRUE(std::isfinite(t.rows[std::size_t(k)][fx])) << patch << " row " << k;
+            EXPECT_NEAR(rows[std::size_t(k)][it], double(k + 1) * deltaT, 1e-9) << patch << " row " << k;
+            EXPECT_TRUE(std::isfinite(rows[std::size_t(k)][fx])) << patch << " row " << k;
         }
     }
 
@@ -123,7 +163,7 @@ TEST(scaptionTutorial, tinyCaseEndToEnd)
     // one complete cycle analysed (the first, from rest, is not complete in the loads)
     const NamedTable cycles = readNamedTable(c / "postProcessing/jointWork/land/cycles.dat");
     ASSERT_EQ(cycles.rows.size(), 1u);
-    EXPECT_NEAR(cycles.rows[0][cycles.col("start [s]")], T, 1e-9);
+    EXPECT_NEAR(cycles.rows[0][cycles.col("start [s]")], T, 1e-7);      // cycles.dat has 8 digits
 
     // the water does work on the arm's way up and down: more shoulder work than on land
     EXPECT_GT(summaryValue(summary, "waterSitting", "Wpos", "shoulder") * settings.bodyMass, Wland);
@@ -208,6 +248,7 @@ TEST(scaptionTutorial, tinyCaseEndToEnd)
                 fs::create_directories(d / f);
                 fs::copy(c / f, d / f, fs::copy_options::recursive);
             }
+            fs::remove(d / "system/segmentSettings");    // the last segment's start and end
             writeText(d / "system/runSettings", "endTime 0.1;\ndeltaT 0.02;\n");
             writeText(d / "system/fvSolution", "FoamFile { version 2.0; format ascii; class dictionary; object fvSolution; }\n"
                 "solvers {\n"
@@ -248,8 +289,9 @@ TEST(scaptionTutorial, tinyCaseEndToEnd)
 
     // Allclean restores the committed case
     ASSERT_EQ(run("cd " + c.string() + " && ./Allclean").exitCode, 0);
-    for (const char* f : {"0", "1", "postProcessing", "constant/polyMesh", "constant/kinematics", "log.pisoFoamLike",
-                          "system/runSettings", "system/meshResolution", "sweep"})
+    for (const char* f : {"0", "0.1", "6.68", "postProcessing", "constant/polyMesh", "constant/kinematics",
+                          "log.pisoFoamLike.0", "bands", "system/runSettings", "system/meshResolution",
+                          "system/segmentSettings", "system/bandTimes", "sweep"})
     {
         EXPECT_FALSE(fs::exists(c / f)) << f;
     }

@@ -19,58 +19,10 @@
 #include "functionObjects.hpp"
 #include "pisoSolver.hpp"
 #include "pstream.hpp"
-#include "skinnedMotion.hpp"
+#include "skinnedMeshMotion.hpp"
 
 #include <iostream>
 #include <malloc.h>
-
-namespace
-{
-
-//- dynamicFvMesh skinnedMotion: every point from the skinning library's SkinnedMotion (in a
-//  parallel run the process's points, picked by its pointProcAddressing).
-class SkinnedMeshMotion : public aqua::MeshMotion
-{
-public:
-    explicit SkinnedMeshMotion(aqua::SkinnedMotion motion) : motion_(std::move(motion)) {}
-    std::string description() const override
-    {
-        return "skinnedMotion of " + std::to_string(motion_.nPoints()) + " points, "
-             + std::to_string(motion_.nFrames()) + " frames from t = " + std::to_string(motion_.startTime())
-             + " to " + std::to_string(motion_.endTime()) + " s (constant/motion)";
-    }
-    void placePoints(double t, std::span<aqua::Vector> points) const override { motion_.placePoints(t, points); }
-
-private:
-    aqua::SkinnedMotion motion_;
-};
-
-std::unique_ptr<aqua::MeshMotion> makeSkinnedMotion
-(
-    const aqua::Dictionary& dict,
-    const std::filesystem::path& caseDir,
-    const aqua::PolyMesh& mesh,
-    const aqua::ProcAddressing& addressing
-)
-{
-    aqua::SkinnedMotion motion = aqua::SkinnedMotion::read(caseDir);
-    if (!addressing.empty())
-    {
-        // A process of a parallel run places its own points, picked from the case's motion
-        motion = motion.subset(addressing.points, mesh.points);
-    }
-    if (motion.nPoints() != mesh.points.size())
-    {
-        dict.lookupEntry("dynamicFvMesh").fail
-        (
-            "skinnedMotion places " + std::to_string(motion.nPoints()) + " points but constant/polyMesh has "
-          + std::to_string(mesh.points.size()) + ": rerun computeSkinWeights and animateBoundary on this mesh"
-        );
-    }
-    return std::make_unique<SkinnedMeshMotion>(std::move(motion));
-}
-
-} // namespace
 
 int main(int argc, char* argv[])
 {
@@ -96,7 +48,7 @@ int main(int argc, char* argv[])
         mallopt(M_TRIM_THRESHOLD, 1 << 30);
 
         aqua::Time runTime(args.caseDir(), args.localCaseDir(), log);
-        aqua::PisoSolver solver(runTime, log, {{"skinnedMotion", makeSkinnedMotion}});
+        aqua::PisoSolver solver(runTime, log, aqua::skinnedMotionFactories());
         aqua::FunctionObjectList functions(runTime.controlDict(), args.caseDir(), runTime.timeName(), solver.nu(), log);
         solver.run([&] { functions.execute(runTime.value(), solver.U(), solver.p()); });
         return 0;

@@ -28,7 +28,7 @@ int main(int argc, char* argv[])
             "over the motion (postProcessing/animateBoundary/quality.dat); stops at an inverted cell. Reads "
             "constant/polyMesh, constant/skinWeights, constant/skeleton and system/animateBoundaryDict (optional): "
             "skinBlending dualQuaternion|linear|screw; volumeBlending screw|dualQuaternion|linear; kinematics (dir); "
-            "checkEvery (frames, 1); maxNonOrthogonality (deg, 85); preview { rate (Hz, 25; 0 = none); }."
+            "checkEvery (frames, 1); checkTimes (start end ..., s; all); maxNonOrthogonality (deg, 85); preview { rate (Hz, 25; 0 = none); }."
         );
         args.addBoolOption("noCheck", "Write constant/motion only: no quality check and no preview");
         if (!args.parse(argc, argv)) return 0;
@@ -69,7 +69,7 @@ int main(int argc, char* argv[])
             if (p < 0) throw aqua::FatalError("constant/skinWeights names the body patch " + name + ", which the mesh lacks");
             bodyPatches.push_back(p);
         }
-        aqua::writeBodyPreview(mesh, bodyPatches, motion, settings.previewRate, outDir / "preview", std::cout);
+        aqua::writeBodyPreview(mesh, bodyPatches, motion, settings.previewRate, outDir / "preview", std::cout, settings.checkTimes);
         aqua::checkMotionQuality(mesh, motion, settings, outDir, std::cout);
         std::cout << "\nEnd\n";
         return 0;

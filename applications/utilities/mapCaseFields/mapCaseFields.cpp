@@ -10,6 +10,7 @@
 //     mapCaseFields ../band1 -case band2 -fields '(U p)' -firstOrder -targetTime 0.25
 #include "argList.hpp"
 #include "mapCaseFields.hpp"
+#include "skinnedMeshMotion.hpp"
 
 #include <iostream>
 #include <sstream>
@@ -39,7 +40,8 @@ int main(int argc, char* argv[])
             "Maps the volScalarFields and volVectorFields of <sourceCase> at one time onto the mesh of this case "
             "(target cell centres located in the source cells; value + gradient . offset), keeps the target's "
             "boundary conditions (from -boundaryTime), rebuilds phi from U and projects it to zero divergence, "
-            "and writes <case>/<time>/ atomically."
+            "and writes <case>/<time>/ atomically. A moving target (constant/dynamicMeshDict: solidBody or skinnedMotion) "
+            "without <time>/polyMesh/points is mapped onto its motion's points at that time, written with the fields."
         );
         args.addArgument("sourceCase", "The case to map from");
         args.addOption("sourceTime", "time", "The source time (default: its latest)");
@@ -62,6 +64,7 @@ int main(int argc, char* argv[])
         opt.order = args.found("firstOrder") ? aqua::MapOrder::first : aqua::MapOrder::second;
         opt.overwrite = args.found("overwrite");
         opt.fluxTolerance = args.getOrDefault<double>("fluxTolerance", 1e-12);
+        opt.motionFactories = aqua::skinnedMotionFactories();
         if (!(opt.fluxTolerance > 0))
         {
             throw aqua::FatalIOError("-fluxTolerance must be positive", {"command line", 0, 0}, "-fluxTolerance");
