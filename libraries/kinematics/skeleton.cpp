@@ -187,7 +187,9 @@ Vector3d shoulderProximalReference(const Skeleton& s)
     if (below <= 0 || horizontal.norm() < 1e-6 * toOrigin.norm()) return s.thoraxOrigin;
     const double pi = std::acos(-1.0);
     const double turn = std::min(3.5 * below, 67 * pi / 180);
-    const double rise = std::atan2(toOrigin.dot(up), horizontal.norm()) - turn;   // IJ's direction, turned down
+    // IJ's direction turned down, never past 85 degrees below the horizontal (an IJ already
+    // below the shoulder would be turned beyond the vertical)
+    const double rise = std::max(std::atan2(toOrigin.dot(up), horizontal.norm()) - turn, -85 * pi / 180);
     return s.shoulder + toOrigin.norm() * (std::cos(rise) * horizontal.normalized() + std::sin(rise) * up);
 }
 

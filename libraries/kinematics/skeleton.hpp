@@ -70,7 +70,8 @@ std::array<Pose, nSegments> restPoses(const Skeleton& skeleton);
 //  boneWeights.hpp): the thorax origin (IJ) while the humerus points at or above the
 //  horizontal (the thorax frame's X-Z plane of restPoses()). Below it, the direction from the
 //  shoulder to IJ is turned down the trunk, in the vertical plane through it, by 3.5 times the
-//  humerus' angle below the horizontal, up to 67 degrees (reached 19 degrees below it): with
+//  humerus' angle below the horizontal, up to 67 degrees (reached 19 degrees below it), and
+//  never past 85 degrees below the horizontal: with
 //  IJ's direction, the plane bisecting it and the humerus of a lowered arm runs down through
 //  the trunk's side, which the arm's patch then takes (measured, rest poses 40-70 degrees of
 //  elevation: the lower trunk's front on the upper arm's patch, 4 times its volume).

@@ -92,7 +92,8 @@ TEST(BodySegments, cylinderInFourSegments)
 TEST(BodySegments, aPlaneCuttingTheTrunkTooLeavesItProximal)
 {
     // A plane that cuts the body elsewhere too: a second cylinder beside the limb, which the
-    // shoulder's plane also crosses, stays proximal (with the thorax origin in it).
+    // shoulder's plane also crosses, stays proximal (with the thorax origin in it). The limb
+    // points up from the shoulder (a raised arm: the plane bisects it and the direction from IJ).
     TriSurface s = cylinder(0.05, 0, 1, 64, 8);
     TriSurface other = cylinder(0.05, 0, 1, 64, 8);
     for (Vector& p : other.points) p.x += 0.5;
@@ -100,14 +101,14 @@ TEST(BodySegments, aPlaneCuttingTheTrunkTooLeavesItProximal)
     s.points.insert(s.points.end(), other.points.begin(), other.points.end());
     for (auto t : other.triangles) s.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
     Skeleton sk;
-    sk.thoraxOrigin = Vector3d(0.5, 0.5, 0);       // in the other cylinder, which the plane at y = 0.75 cuts too
-    sk.shoulder = Vector3d(0, 0.75, 0);
+    sk.thoraxOrigin = Vector3d(0.5, 0.5, 0);       // in the other cylinder, which the plane at y = 0.25 cuts too
+    sk.shoulder = Vector3d(0, 0.25, 0);
     sk.elbow = Vector3d(0, 0.5, 0);
-    sk.wrist = Vector3d(0, 0.25, 0);
-    sk.handEnd = Vector3d(0, 0, 0);
+    sk.wrist = Vector3d(0, 0.75, 0);
+    sk.handEnd = Vector3d(0, 1, 0);
     const BodySegments seg(s, segmentChain(sk));
     const double cyl = volumeIntegrals(cylinder(0.05, 0, 1, 64, 8)).volume;
     EXPECT_NEAR(seg.segments()[0].volume / (cyl * 1.25), 1, 1e-9);
     EXPECT_NEAR(seg.segments()[3].volume / (cyl * 0.25), 1, 1e-9);
-    EXPECT_EQ(seg.segmentOf({0.55, 0.1, 0}), 0);
+    EXPECT_EQ(seg.segmentOf({0.55, 0.9, 0}), 0);
 }
