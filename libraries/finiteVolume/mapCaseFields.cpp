@@ -218,7 +218,6 @@ MapCaseFieldsResult mapCaseFields(const MapCaseFieldsOptions& opt, std::ostream&
 
     // The flux of the mapped velocity, divergence-free
     std::optional<SurfaceScalarField> phi;
-    std::optional<SurfaceVectorField> Uf;
     const auto U = std::find_if(vectors.begin(), vectors.end(), [](const auto& v) { return v.name() == "U"; });
     if (U != vectors.end())
     {
@@ -249,18 +248,11 @@ MapCaseFieldsResult mapCaseFields(const MapCaseFieldsOptions& opt, std::ostream&
         phi.emplace("phi", target, DimensionSet{{0, 3, -1, 0, 0, 0, 0}});
         phi->values = result.flux.phi;
         result.mapped.push_back("phi");
-        if (fs::exists(sourceDir / "Uf", ec))
-        {
-            // the moving-mesh solver's face velocity, its normal component the new flux
-            Uf.emplace("Uf", target, U->dimensions());
-            Uf->values = fvc::interpolate(*U);
-            for (std::size_t f = 0; f < Uf->values.size(); ++f)
-            {
-                const Vector n = target.Sf()[f] / target.magSf()[f];
-                Uf->values[f] += (phi->values[f] / target.magSf()[f] - dot(n, Uf->values[f])) * n;
-            }
-            result.mapped.push_back("Uf");
-        }
+        // No face velocity Uf: a moving-mesh solver builds it from the mapped U with its own
+        // wall motion at its first step. Mapped (interpolate(U) with this flux's normal
+        // component), its walls had the velocity of the boundary conditions evaluated without
+        // the mesh's motion, and the first step after each switch of the scaption tutorial
+        // felt a force of up to 17 times the step before's (measured, 2026-12-21).
     }
 
     // Never replace the target's inputs unless asked
@@ -304,7 +296,6 @@ MapCaseFieldsResult mapCaseFields(const MapCaseFieldsOptions& opt, std::ostream&
     for (const auto& s : scalars) s.write(dir.path(), wopts);
     for (const auto& v : vectors) v.write(dir.path(), wopts);
     if (phi) phi->write(dir.path(), wopts);
-    if (Uf) Uf->write(dir.path(), wopts);
     if (result.pointsPlaced) writeMovedPoints(dir.path(), placedPoints, wopts);
     dir.commit();
     log << "Written " << result.outputDir.string() << ": " << joined(result.mapped)

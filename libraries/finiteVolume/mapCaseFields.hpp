@@ -14,8 +14,8 @@
 //    mapped (named in the log), or an error when it was asked for by name.
 //  - With U mapped, phi is interpolate(U) . Sf projected to zero divergence (projectFlux) with
 //    p's boundary types, the target's fvSchemes and its fvSolution's pcorr (or p) solver at a
-//    tight tolerance; a source with a face velocity Uf (a moving mesh) gives the target an Uf
-//    whose normal component is that flux.
+//    tight tolerance. The face velocity Uf of a moving mesh is not mapped: the solver builds
+//    it from U with its own wall motion.
 //  - The output folder <target>/<outputTime>/ (default: the source time's name) is written
 //    atomically; a field file that would be replaced there, or an output folder equal to the
 //    boundaryTime folder, is an error unless `overwrite`.
@@ -51,7 +51,7 @@ struct MapCaseFieldsOptions
 struct MapCaseFieldsResult
 {
     std::filesystem::path outputDir;
-    std::vector<std::string> mapped;    // the fields written (phi, Uf included)
+    std::vector<std::string> mapped;    // the fields written (phi included)
     bool pointsPlaced = false;          // the target's points placed by its motion and written
     CellAddressing addressing;
     bool fluxProjected = false;

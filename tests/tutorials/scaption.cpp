@@ -73,11 +73,14 @@ TEST(scaptionTutorial, tinyCaseEndToEnd)
         if (i == 0) continue;
         finished(where / ("log.mapCaseFields." + start));
         EXPECT_NE(readText(where / ("log.mapCaseFields." + start)).find("points placed at t = " + start), std::string::npos);
-        for (const char* f : {"U", "p", "phi", "Uf", "polyMesh/points"})
+        for (const char* f : {"U", "p", "phi", "polyMesh/points"})
         {
             EXPECT_TRUE(fs::exists(where / start / f)) << where / start / f;                 // mapped
             EXPECT_TRUE(fs::exists(segments[i - 1].second / start / f)) << start << ' ' << f;   // written
         }
+        // the face velocity is the solver's, built from the mapped U with its wall motion
+        EXPECT_FALSE(fs::exists(where / start / "Uf")) << where / start;
+        EXPECT_NE(readText(where / ("log.pisoFoamLike." + start)).find("Constructing face velocity Uf"), std::string::npos);
     }
 
     // what each step hands the next
