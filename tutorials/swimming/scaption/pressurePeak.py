@@ -130,9 +130,17 @@ def check_pose(case, reader, shown, times):
     """The hand patch at 'shown' against its patch at another written time moved by the hand's motion."""
     path = os.path.join(case, "constant/kinematics/poses.dat")
     poses = read_table(path)
-    other = max((t for t in times if abs(t - shown) > 1e-9), key=lambda t: abs(t - shown), default=None)
-    if other is None:
+    frames = column(poses, "time", path)
+    isFrame = lambda t: min(abs(f - t) for f in frames) <= 1e-6
+    others = [t for t in times if abs(t - shown) > 1e-9]
+    if not others:
         fail("only one written time: cannot check the moving mesh's pose")
+    other = max((t for t in others if isFrame(t)), key=lambda t: abs(t - shown), default=None)
+    if other is None:
+        # e.g. a rerun from a switch between meshes, which falls between kinematic frames
+        print("Pose check skipped: no other written time (%s s) is a kinematic frame"
+              % " ".join("%g" % t for t in others))
+        return mean(patch_points(reader, "hand", shown))
     Ra, oa = pose(poses, "hand", other, path)
     Rb, ob = pose(poses, "hand", shown, path)
     a, b = mean(patch_points(reader, "hand", other)), mean(patch_points(reader, "hand", shown))
