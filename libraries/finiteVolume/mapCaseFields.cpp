@@ -128,15 +128,12 @@ MapCaseFieldsResult mapCaseFields(const MapCaseFieldsOptions& opt, std::ostream&
     log << "Target: " << opt.targetCase.string() << ", output time " << outputName << ", boundary conditions from "
         << boundaryDir.string() << '\n';
     PolyMesh targetMesh = readMeshAt(opt.targetCase, result.outputDir, log);
-    std::vector<Vector> placedPoints;
     if (!fs::exists(result.outputDir / "polyMesh/points", ec))
     {
         // A moving target without the output time's points: its own motion's at that time
         if (const auto motion = readMeshMotion(opt.targetCase, targetMesh, opt.motionFactories))
         {
-            placedPoints.resize(targetMesh.points.size());
-            motion->placePoints(std::stod(outputName), placedPoints);
-            targetMesh.points = placedPoints;
+            motion->placePoints(std::stod(outputName), targetMesh.points);
             result.pointsPlaced = true;
             log << "    points placed at t = " << outputName << " s by " << motion->description() << '\n';
         }
@@ -296,7 +293,7 @@ MapCaseFieldsResult mapCaseFields(const MapCaseFieldsOptions& opt, std::ostream&
     for (const auto& s : scalars) s.write(dir.path(), wopts);
     for (const auto& v : vectors) v.write(dir.path(), wopts);
     if (phi) phi->write(dir.path(), wopts);
-    if (result.pointsPlaced) writeMovedPoints(dir.path(), placedPoints, wopts);
+    if (result.pointsPlaced) writeMovedPoints(dir.path(), target.polyMesh().points, wopts);
     dir.commit();
     log << "Written " << result.outputDir.string() << ": " << joined(result.mapped)
         << (result.pointsPlaced ? " and polyMesh/points" : "") << '\n';

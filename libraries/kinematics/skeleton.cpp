@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace aqua
 {
@@ -185,11 +186,11 @@ Vector3d shoulderProximalReference(const Skeleton& s)
     const double below = std::asin(std::clamp(-humerus.dot(up), 0.0, 1.0));   // rad below the horizontal
     const Vector3d horizontal = toOrigin - toOrigin.dot(up) * up;
     if (below <= 0 || horizontal.norm() < 1e-6 * toOrigin.norm()) return s.thoraxOrigin;
-    const double pi = std::acos(-1.0);
-    const double turn = std::min(3.5 * below, 67 * pi / 180);
+    constexpr double deg = std::numbers::pi / 180;
+    const double turn = std::min(3.5 * below, 67 * deg);
     // IJ's direction turned down, never past 85 degrees below the horizontal (an IJ already
     // below the shoulder would be turned beyond the vertical)
-    const double rise = std::max(std::atan2(toOrigin.dot(up), horizontal.norm()) - turn, -85 * pi / 180);
+    const double rise = std::max(std::atan2(toOrigin.dot(up), horizontal.norm()) - turn, -85 * deg);
     return s.shoulder + toOrigin.norm() * (std::cos(rise) * horizontal.normalized() + std::sin(rise) * up);
 }
 
