@@ -25,7 +25,15 @@ ScullingMotion::ScullingMotion(const Skeleton& skeleton, const ScullingParameter
 {
     AQUA_CHECK(p_.period > 0, "a positive period");
     Q0_ = humerusOntoDownward(skeleton, Vector3d::UnitZ());
-    flexionAxis_ = rest_[static_cast<std::size_t>(Segment::upperArm)].block<3, 1>(0, 2);
+    // The hinge: the forearm's rest Z made normal to the humerus and to the forearm's line
+    // (with a straight elbow, to the humerus only)
+    const Vector3d h = (skeleton.elbow - skeleton.shoulder).normalized();
+    const Vector3d f = (skeleton.wrist - skeleton.elbow).normalized();
+    const Vector3d g = f - f.dot(h) * h;
+    const Vector3d z = rest_[static_cast<std::size_t>(Segment::forearm)].block<3, 1>(0, 2);
+    Vector3d hinge = z - z.dot(h) * h;
+    if (g.norm() > 1e-6) hinge -= hinge.dot(g.normalized()) * g.normalized();
+    flexionAxis_ = hinge.normalized();
 }
 
 std::array<Pose, nSegments> ScullingMotion::poses(double t) const

@@ -5,12 +5,17 @@
 //     q(t) = mean + sum_k a_k sin(n_k w t + phi_k),
 // for the humerus elevation theta (from the downward vertical -Y), the plane of elevation phi
 // (from the sagittal plane towards lateral, as scaptionMotion.hpp), the humeral axial
-// rotation psi (about the humerus, internal +) and the elbow flexion epsilon (about the upper
-// arm's rest Z axis through the elbow, from the rest pose). Sweeping phi at w and theta at 2w
+// rotation psi (right-handed about the humerus's distal direction: external rotation of the
+// right arm +) and the elbow flexion epsilon (from the rest
+// pose, about the elbow's hinge through the elbow: the forearm's rest Z made normal to the
+// rest humerus and forearm, or to the humerus alone if the elbow is straight; on the mannequin
+// that is the epicondyles' line, straight or flexed. The upper arm's rest Z of METHOD.md
+// follows US: for a straight elbow it is the palm's normal, not the hinge).
+// Sweeping phi at w and theta at 2w
 // draws the figure of eight of sculling (the defaults below). Poses, with S and E the rest
 // shoulder and elbow centres and Q0 the smallest rotation taking the rest humerus onto -Y:
 //     Q(t)  = Rot(n(phi), theta) Rot(-Y, psi) Q0,     n(phi) = d(phi) x Y,  d = (cos phi, 0, sin phi)
-//     D1(t) = [Q, S - Q S],   D2(t) = D1 [F, E - F E],   F = Rot(Z_upperArm,rest, epsilon)
+//     D1(t) = [Q, S - Q S],   D2(t) = D1 [F, E - F E],   F = Rot(hinge, epsilon)
 //     M_upperArm = D1 M_rest,   M_forearm = D2 M_rest,   M_hand = D2 M_rest   (wrist fixed)
 // The thorax does not move. Velocities and accelerations: central differences of the analytic
 // poses with step 1e-4 s, the rotation through its logarithm (poseDerivatives.hpp's scheme):
@@ -57,6 +62,9 @@ public:
 
     //- The poses at time t (s), indexed by Segment.
     std::array<Pose, nSegments> poses(double t) const;
+
+    //- The elbow's flexion axis (unit, inertial frame, rest pose).
+    const Vector3d& flexionAxis() const { return flexionAxis_; }
 
     //- Poses, velocities and accelerations at t_i = i / rate, i = 0 .. round(duration rate).
     SegmentKinematics sample(double rate, double duration) const;

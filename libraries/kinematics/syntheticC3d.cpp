@@ -1,5 +1,6 @@
 #include "syntheticC3d.hpp"
 
+#include "dictionaryIO.hpp"
 #include "error.hpp"
 #include "writeC3d.hpp"
 
@@ -70,7 +71,13 @@ void writeSyntheticC3d(const KinematicsSettings& settings, const SyntheticC3dReq
         o.rate = settings.scullingRate;
         o.duration = settings.scullingDuration;
     }
-    const MarkerData markers = synthesizeMarkers(poses, restPoses(settings.skeleton), syntheticLandmarks(settings.skeleton), o);
+    const bool measured = !request.landmarks.empty() && std::filesystem::exists(request.landmarks);
+    const Landmarks rest = measured ? frameLandmarks(readLandmarks(readDictionary(request.landmarks)))
+                                    : syntheticLandmarks(settings.skeleton);
+    log << "Markers placed at " << (measured ? "the landmarks of " + request.landmarks.string()
+                                             : std::string("landmarks built on the skeleton's rest frames (no constant/landmarks)"))
+        << '\n';
+    const MarkerData markers = synthesizeMarkers(poses, restPoses(settings.skeleton), rest, o);
     for (const MarkerGap& g : o.gaps)
     {
         if (g.firstFrame + g.nFrames > markers.nFrames())

@@ -102,6 +102,11 @@ Mannequin::Mannequin(const MannequinParameters& p)
     if (!(p.height > 0.5 && p.height < 2.5)) throw FatalError("Mannequin height must be in (0.5, 2.5) m");
     if (!(p.mass > 10 && p.mass < 250)) throw FatalError("Mannequin mass must be in (10, 250) kg");
     if (!(p.elevation >= 0 && p.elevation <= M_PI)) throw FatalError("Mannequin elevation must be in [0, 180] degrees");
+    if (!(std::abs(p.axialRotation) <= M_PI)) throw FatalError("Mannequin axial rotation must be in [-180, 180] degrees");
+    if (!(p.elbowFlexion >= 0 && p.elbowFlexion <= 2.0943951023931953))
+    {
+        throw FatalError("Mannequin elbow flexion must be in [0, 120] degrees");
+    }
 
     const double H = p.height;
     const double L = H / 1.80;                              // length scale
@@ -126,10 +131,13 @@ Mannequin::Mannequin(const MannequinParameters& p)
 
     const double upperArm = 0.186 * H, forearm = 0.146 * H, hand = 0.108 * H;
     const Vector elbow = raise(-upperArm * Y);
-    const Vector wrist = raise(-(upperArm + forearm) * Y);
-    // Arm-fixed directions: lateral (thumb side, palm forward) and anterior (palm normal).
-    const Vector lateral = rotate(Z, axis, angle);
-    const Vector anterior = rotate(X, axis, angle);
+    // Arm-fixed directions: lateral (thumb side, palm forward) and anterior (palm normal); the
+    // forearm and hand turned about the lateral axis by the elbow flexion: along f, palm normal n.
+    const Vector lateral = rotate(rotate(Z, axis, angle), u, p.axialRotation);
+    const Vector anterior = rotate(rotate(X, axis, angle), u, p.axialRotation);
+    const Vector f = std::cos(p.elbowFlexion) * u + std::sin(p.elbowFlexion) * anterior;
+    const Vector n = std::cos(p.elbowFlexion) * anterior - std::sin(p.elbowFlexion) * u;
+    const Vector wrist = elbow + forearm * f;
 
     auto ellipsoid = [&](const Vector& c, const Vector& a0, const Vector& a1, const Vector& a2, const Vector& semi, double k)
     {
@@ -155,12 +163,12 @@ Mannequin::Mannequin(const MannequinParameters& p)
     capsule(GH, elbow, 0.050 * a, 0.040 * a, 0.03 * L);
     capsule(elbow, wrist, 0.042 * a, 0.027 * g * wristF, 0.02 * L);
     const double handRadius = 0.014 * g * handF;        // half the thickness of the flat hand
-    primitives_.push_back(Primitive{2, wrist + 0.5 * hand * u, {}, {u, lateral, anterior},
+    primitives_.push_back(Primitive{2, wrist + 0.5 * hand * f, {}, {f, lateral, n},
         {0.53 * hand - handRadius, 0.045 * g * handF - handRadius, handRadius}, 0.035 * L});
 
     inside_ = {0, 0.70 * H, 0};
     boundingRadius_ = 0;
-    for (const Vector& c : {wrist + 1.1 * hand * u, Vector{0, 0.40 * H, 0}, Vector{0, 0.95 * H, 0},
+    for (const Vector& c : {wrist + 1.1 * hand * f, Vector{0, 0.40 * H, 0}, Vector{0, 0.95 * H, 0},
                             Vector{0, 0.72 * H, -0.3 * L}, Vector{0.2 * L, 0.72 * H, 0}, Vector{-0.2 * L, 0.72 * H, 0}})
     {
         boundingRadius_ = std::max(boundingRadius_, 1.1 * mag(c - inside_));
@@ -177,10 +185,10 @@ Mannequin::Mannequin(const MannequinParameters& p)
     landmarks_["EM"] = onSkin(elbow, -lateral);
     landmarks_["RS"] = onSkin(wrist, lateral);
     landmarks_["US"] = onSkin(wrist, -lateral);
-    const Vector knuckles = wrist + 0.45 * hand * u;
-    landmarks_["M3"] = onSkin(knuckles, -anterior);     // the back of the hand
+    const Vector knuckles = wrist + 0.45 * hand * f;
+    landmarks_["M3"] = onSkin(knuckles, -n);            // the back of the hand
     landmarks_["M5"] = onSkin(knuckles, -lateral);
-    landmarks_["FT"] = onSkin(wrist + 0.5 * hand * u, u);
+    landmarks_["FT"] = onSkin(wrist + 0.5 * hand * f, f);
 
     auto e = [&](const char* n) { return toEigen(landmarks_.at(n)); };
     skeleton_.source = "makeMannequin";
@@ -207,6 +215,8 @@ void writeMannequinFiles(const std::filesystem::path& caseDir, const Mannequin& 
     note << "makeMannequin: height " << p.height << " m, mass " << p.mass << " kg, " << (p.female ? "female" : "male")
          << ", elevation " << p.elevation * 180 / M_PI << " deg in the plane " << p.planeAngle * 180 / M_PI
          << " deg from sagittal";
+    if (p.axialRotation != 0) note << ", turned " << p.axialRotation * 180 / M_PI << " deg about the humerus";
+    if (p.elbowFlexion != 0) note << ", elbow flexed " << p.elbowFlexion * 180 / M_PI << " deg";
     auto header = [&](const char* object)
     {
         FoamFileHeader h;

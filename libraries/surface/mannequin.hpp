@@ -14,8 +14,11 @@
 //   - girths scale with sqrt(mass / height) (constant density: cross-section ~ mass / length).
 // Rest pose: the humerus at `elevation` from the downward vertical in the plane of elevation
 // at `planeAngle` from the sagittal plane towards lateral (the convention of
-// scaptionMotion.hpp), the elbow and wrist straight, the palm facing forward before the arm
-// is raised (the smallest rotation takes the hanging arm to the raised one).
+// scaptionMotion.hpp), the palm facing forward before the arm is raised (the smallest rotation
+// takes the hanging arm to the raised one), then turned about the humerus by `axialRotation`
+// (right-handed about the humerus's distal direction, as the sculling motion's: positive is
+// external rotation of the right arm), the elbow flexed by `elbowFlexion` about the arm's
+// lateral axis (the forearm turned towards the palm; 0: straight), the wrist straight.
 // Default 90 deg elevation in the plane 30 deg from sagittal: mid-range of a 0-180 deg
 // scaption (doc/architecture.md section 6), with water all round the arm.
 // Landmarks are placed on the skin by marching from a point inside (bisection on f).
@@ -39,6 +42,8 @@ struct MannequinParameters
     bool female = false;
     double elevation = 1.5707963267948966;     // rad, humerus from the downward vertical
     double planeAngle = 0.5235987755982988;    // rad, plane of elevation from sagittal
+    double axialRotation = 0;                   // rad, about the humerus (external +)
+    double elbowFlexion = 0;                    // rad, forearm from the humerus's line
 };
 
 class Mannequin

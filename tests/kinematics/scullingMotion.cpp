@@ -2,7 +2,9 @@
 // at t = 0 and T/2 with different directions), a single elevation harmonic is a rotation about
 // a fixed axis; the synthetic markers of it recover the poses to 1e-9 (in memory) and through
 // processKinematics -writeSyntheticC3d to the C3D file's float precision.
+#include "dictionaryIO.hpp"
 #include "markerKinematics.hpp"
+#include "readKinematicsTables.hpp"
 #include "readC3d.hpp"
 #include "scullingMotion.hpp"
 #include "synthesizeMarkers.hpp"
@@ -143,6 +145,54 @@ TEST(scullingMotion, writeSyntheticC3dFromTheCommandLine)
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.output.find("Unknown landmark \"XY\""), std::string::npos) << r.output;
     EXPECT_FALSE(std::filesystem::exists(dir / "bad.c3d"));
+}
+
+TEST(scullingMotion, markersOnTheCasesLandmarksRecoverTheSkeletonsFrames)
+{
+    // With constant/landmarks (makeMannequin writes it with constant/skeleton, whose frames are
+    // those landmarks' frames) the markers sit on them: read back without filter, the poses are
+    // the analytic ones to the C3D file's float precision (mm, 7 digits), for every segment
+    // (the upper arm's origin and Y; its Z follows US). Built on the skeleton alone, the frames
+    // differ from the rest frames by up to 10 degrees (syntheticLandmarks()).
+    test::TempDir dir;
+    const std::string bin = std::string(AQUA_BIN_DIR) + "/";
+    const std::string onCase = " -case " + dir.path().string();
+    test::CommandResult r = test::run(bin + "makeMannequin" + onCase + " -coarse -elevation 80 -planeAngle 60 -elbowFlexion 30");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const std::string header = "FoamFile { version 2.0; format ascii; class dictionary; object kinematicsDict; }\n";
+    std::filesystem::create_directories(dir / "system");
+    std::ofstream(dir / "system/strokeDict")
+        << header << "source sculling;\nsculling { period 1.2; duration 1.2; rate 100; elevation { mean 80; harmonics (2 10 0); }\n"
+           "planeAngle { mean 60; harmonics (1 30 0); } axialRotation { mean 0; harmonics (1 20 90); }\n"
+           "elbowFlexion { mean 0; harmonics (1 15 0); } }\n";
+    r = test::run(bin + "processKinematics" + onCase + " -dict system/strokeDict -writeSyntheticC3d clean.c3d");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("Markers placed at the landmarks of"), std::string::npos) << r.output;
+    std::ofstream(dir / "system/kinematicsDict")
+        << header << "source c3d;\nfile \"clean.c3d\";\nfilter { type none; }\nglenohumeralCentre { method marker; }\n";
+    r = test::run(bin + "processKinematics" + onCase);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+
+    const Skeleton sk = readSkeleton(readDictionary(dir / "constant/skeleton"));
+    const ScullingMotion motion(sk, ScullingParameters{1.2, {80 * deg, {{2, 10 * deg, 0}}}, {60 * deg, {{1, 30 * deg, 0}}},
+                                                       {0, {{1, 20 * deg, 90 * deg}}}, {0, {{1, 15 * deg, 0}}}});
+    const SegmentKinematics K = readKinematicsTables(dir / "constant/kinematics");
+    ASSERT_EQ(K.nFrames(), 121u);
+    double worst = 0;
+    for (std::size_t i = 0; i < K.nFrames(); ++i)
+    {
+        const auto M = motion.poses(K.time[i]);
+        for (std::size_t k = 0; k < nSegments; ++k)
+        {
+            const Pose& got = K.segments[k].M[i];
+            for (const int col : k == 1 ? std::vector<int>{1, 3} : std::vector<int>{0, 1, 2, 3})
+            {
+                worst = std::max(worst, (got.col(col) - M[k].col(col)).cwiseAbs().maxCoeff());
+            }
+        }
+    }
+    std::cout << "poses from the markers on the landmarks: within " << worst << " of the analytic ones\n";
+    EXPECT_LT(worst, 1e-5);     // measured 1.1e-6
 }
 
 } // namespace

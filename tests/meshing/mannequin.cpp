@@ -5,6 +5,7 @@
 #include "mannequin.hpp"
 #include "kinematicsSettings.hpp"
 #include "meshImplicitSurface.hpp"
+#include "scullingMotion.hpp"
 #include "testHelpers.hpp"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <iostream>
+#include <utility>
 
 using namespace aqua;
 
@@ -117,6 +119,87 @@ TEST(Mannequin, segmentVolumesDoNotDependOnTheArmsPose)
     std::cout << "elevation 90 deg: the trunk's direction from the shoulder turned " << turn << " deg from IJ's\n";
     EXPECT_LT(turn, 7.0);
     EXPECT_NEAR(b.norm(), a.norm(), 1e-12);
+}
+
+TEST(Mannequin, elbowFlexedTowardsThePalm)
+{
+    // The rest pose of the sculling tutorial: the forearm turned by 30 degrees about the arm's
+    // lateral axis, towards the palm; the humerus, the segment lengths and volumes stay.
+    MannequinParameters p;
+    p.elevation = 80 * M_PI / 180;
+    p.planeAngle = 60 * M_PI / 180;
+    MannequinParameters flexed = p;
+    flexed.elbowFlexion = 30 * M_PI / 180;
+    const Mannequin straight{p}, bent{flexed};
+    const Skeleton& a = straight.skeleton();
+    const Skeleton& b = bent.skeleton();
+    EXPECT_LT((a.elbow - b.elbow).norm(), 1e-9);
+    const Vector3d humerus = (b.elbow - b.shoulder).normalized(), forearm = (b.wrist - b.elbow).normalized();
+    EXPECT_NEAR(std::acos(humerus.dot(forearm)) * 180 / M_PI, 30, 0.5);
+    EXPECT_NEAR((b.wrist - b.elbow).norm(), (a.wrist - a.elbow).norm(), 1e-3);
+    EXPECT_NEAR((b.handEnd - b.wrist).norm(), (a.handEnd - a.wrist).norm(), 1e-3);
+    // towards the palm: the forearm leaves the straight arm's line on the palm's side (the
+    // straight hand's palm faces away from M3, on its back)
+    auto eigen = [](const Vector& v) { return Vector3d(v.x, v.y, v.z); };
+    const Vector3d palm = -(eigen(straight.landmarks().at("M3")) - 0.5 * (a.wrist + a.handEnd)).normalized();
+    EXPECT_GT((b.wrist - a.wrist).dot(palm), 0.05);
+    // the flexion axis is lateral: the epicondyles' line is normal to the plane of the bend
+    const Vector3d epicondyles = eigen(bent.landmarks().at("EL") - bent.landmarks().at("EM")).normalized();
+    EXPECT_LT(std::abs(epicondyles.dot(humerus)), 1e-9);
+    EXPECT_LT(std::abs(epicondyles.dot(forearm)), 1e-9);
+    // the analytic sculling's hinge is that line, straight or flexed
+    for (const Mannequin* m : {&straight, &bent})
+    {
+        const Vector3d line = eigen(m->landmarks().at("EL") - m->landmarks().at("EM")).normalized();
+        const Vector3d hinge = ScullingMotion(m->skeleton(), ScullingParameters{}).flexionAxis();
+        const double angle = std::acos(std::min(1.0, std::abs(hinge.dot(line)))) * 180 / M_PI;
+        std::cout << "the sculling's elbow hinge is " << angle << " deg from the epicondyles' line\n";
+        EXPECT_LT(angle, 1e-3);
+    }
+    // the segments keep their volumes (the upper arm within 10 %, forearm and hand within 5 %)
+    auto volumes = [](const Mannequin& m)
+    {
+        const TriSurface body = meshImplicitSurface(
+            ImplicitSurface{[&](const Vector& x) { return m.value(x); }, m.inside(), m.boundingRadius()}, 6000);
+        const BodySegments seg(body, segmentChain(m.skeleton()));
+        return std::array<double, 3>{seg.segments()[1].volume, seg.segments()[2].volume, seg.segments()[3].volume};
+    };
+    const std::array<double, 3> va = volumes(straight), vb = volumes(bent);
+    std::cout << "elbow flexed 30 deg: upper arm " << vb[0] * 1e3 << " L, forearm " << vb[1] * 1e3 << " L, hand " << vb[2] * 1e3
+              << " L (straight: " << va[0] * 1e3 << ", " << va[1] * 1e3 << ", " << va[2] * 1e3 << ")\n";
+    EXPECT_NEAR(vb[0], va[0], 0.1 * va[0]);
+    EXPECT_NEAR(vb[1], va[1], 0.05 * va[1]);
+    EXPECT_NEAR(vb[2], va[2], 0.05 * va[2]);
+    MannequinParameters tooMuch = p;
+    tooMuch.elbowFlexion = 130 * M_PI / 180;
+    EXPECT_THROW(Mannequin{tooMuch}, FatalError);
+}
+
+TEST(Mannequin, armTurnedAboutTheHumerus)
+{
+    // -axialRotation: the arm turned about the humerus's line, right-handed about its distal
+    // direction (as the sculling motion's axialRotation); the joint centres stay, the wrist's
+    // RS-US line turns by the angle.
+    MannequinParameters p;
+    p.elevation = 80 * M_PI / 180;
+    p.planeAngle = 60 * M_PI / 180;
+    MannequinParameters turned = p;
+    turned.axialRotation = -120 * M_PI / 180;
+    const Mannequin a{p}, b{turned};
+    auto eigen = [](const Vector& v) { return Vector3d(v.x, v.y, v.z); };
+    for (const auto& [x, y] : {std::pair{a.skeleton().elbow, b.skeleton().elbow}, {a.skeleton().wrist, b.skeleton().wrist}})
+    {
+        EXPECT_LT((x - y).norm(), 1e-3);    // the wrist centre: the mean of RS and US on the skin
+    }
+    const Vector3d u = (a.skeleton().elbow - a.skeleton().shoulder).normalized();
+    const Vector3d r0 = eigen(a.landmarks().at("RS") - a.landmarks().at("US")).normalized();
+    const Vector3d r1 = eigen(b.landmarks().at("RS") - b.landmarks().at("US")).normalized();
+    EXPECT_LT(std::abs(r0.dot(u)), 1e-9);
+    const double angle = std::atan2(r0.cross(r1).dot(u), r0.dot(r1)) * 180 / M_PI;
+    EXPECT_NEAR(angle, -120, 1e-6);
+    MannequinParameters tooMuch = p;
+    tooMuch.axialRotation = 4;
+    EXPECT_THROW(Mannequin{tooMuch}, FatalError);
 }
 
 TEST(Mannequin, landmarksOnTheSkinAndFramesAsMethodSays)

@@ -30,23 +30,29 @@ int main(int argc, char* argv[])
         args.addOption("sex", "male|female", "Sex (default male)");
         args.addOption("elevation", "deg", "Rest-pose humerus elevation from the downward vertical (default 90)");
         args.addOption("planeAngle", "deg", "Rest-pose plane of elevation from the sagittal plane towards lateral (default 30)");
+        args.addOption("axialRotation", "deg", "Rest-pose rotation of the arm about the humerus, right-handed about its distal "
+                       "direction (external rotation of the right arm +), -180-180 (default 0)");
+        args.addOption("elbowFlexion", "deg", "Rest-pose elbow flexion, the forearm turned towards the palm, 0-120 (default 0)");
         args.addOption("triangles", "N", "About this many surface triangles (default 40000)");
         args.addBoolOption("coarse", "About 6000 triangles, for tests");
         if (!args.parse(argc, argv)) return 0;
         args.printBanner(std::cout);
 
         // An option's value inside the open range the Mannequin accepts (mannequin.cpp), else a command-line error.
-        auto option = [&](const char* name, double deflt, double lo, double hi, const char* unit)
+        // the option's value, inside (lo, hi), or [lo, hi] when `closed`
+        auto option = [&](const char* name, double deflt, double lo, double hi, const char* unit, bool closed = false)
         {
             const double v = args.getOrDefault<double>(name, deflt);
-            if (!(v > lo && v < hi))
+            if (!(closed ? v >= lo && v <= hi : v > lo && v < hi))
             {
                 std::ostringstream os;
-                os << '-' << name << ' ' << v << " is out of range (" << lo << ", " << hi << ") " << unit;
+                os << '-' << name << ' ' << v << " is out of range " << (closed ? '[' : '(') << lo << ", " << hi
+                   << (closed ? ']' : ')') << ' ' << unit;
                 throw aqua::FatalIOError(os.str(), {"command line", 0, 0}, std::string("-") + name);
             }
             return v;
         };
+        constexpr double deg = M_PI / 180;
         aqua::MannequinParameters p;
         p.height = option("height", p.height, 0.5, 2.5, "m");
         p.mass = option("mass", p.mass, 10, 250, "kg");
@@ -56,8 +62,10 @@ int main(int argc, char* argv[])
             throw aqua::FatalIOError("Unknown sex \"" + sex + "\"", {"command line", 0, 0}, "-sex", {"male", "female"});
         }
         p.female = sex == "female";
-        p.elevation = args.getOrDefault<double>("elevation", 90) * M_PI / 180;
-        p.planeAngle = args.getOrDefault<double>("planeAngle", 30) * M_PI / 180;
+        p.elevation = option("elevation", 90, 0, 180, "deg", true) * deg;
+        p.planeAngle = args.getOrDefault<double>("planeAngle", 30) * deg;
+        p.axialRotation = option("axialRotation", 0, -180, 180, "deg", true) * deg;
+        p.elbowFlexion = option("elbowFlexion", 0, 0, 120, "deg", true) * deg;
         const int nTriangles = args.found("coarse") ? 6000 : args.getOrDefault<int>("triangles", 40000);
         if (nTriangles < 1000 || nTriangles > 5000000)
         {
@@ -65,7 +73,9 @@ int main(int argc, char* argv[])
         }
         std::cout << "Mannequin: height " << p.height << " m, mass " << p.mass << " kg, " << sex << ", arm at "
                   << p.elevation * 180 / M_PI << " deg elevation in the plane " << p.planeAngle * 180 / M_PI
-                  << " deg from sagittal; about " << nTriangles << " triangles\n";
+                  << " deg from sagittal, turned " << p.axialRotation * 180 / M_PI << " deg about the humerus, elbow flexed "
+                  << p.elbowFlexion * 180 / M_PI << " deg; about " << nTriangles
+                  << " triangles\n";
 
         const aqua::Mannequin mannequin(p);
         const aqua::ImplicitSurface implicit

@@ -36,8 +36,9 @@ int main(int argc, char* argv[])
             "planeAngle (deg) period duration reversalTime (s) rate (Hz) }; sculling { period duration (s) rate (Hz) elevation|planeAngle|axialRotation|"
             "elbowFlexion { mean (deg) harmonics (order amplitude phase ...) } }."
         );
+        args.addOption("dict", "file", "Read this dictionary (relative to the case) instead of system/kinematicsDict");
         args.addOption("writeSyntheticC3d", "file", "Write the markers of the analytic motion (source scaption or "
-                       "sculling; landmarks from constant/skeleton, synthesizeMarkers.hpp) as a C3D file at the motion's "
+                       "sculling; at the landmarks of constant/landmarks, else built on constant/skeleton) as a C3D file at the motion's "
                        "rate instead of the tables");
         args.addOption("noise", "m", "With -writeSyntheticC3d: standard deviation of the marker noise (default 0)");
         args.addOption("gaps", "L:first:n,...", "With -writeSyntheticC3d: gaps, e.g. EL:10:5,M3:100:20 (0-based frames)");
@@ -46,7 +47,8 @@ int main(int argc, char* argv[])
 
         const auto settings = aqua::readKinematicsSettings
         (
-            aqua::readDictionary(args.caseDir() / "system/kinematicsDict", args.caseDir()), args.caseDir()
+            aqua::readDictionary(args.caseDir() / args.getOrDefault<std::string>("dict", "system/kinematicsDict"), args.caseDir()),
+            args.caseDir()
         );
         settings.print(std::cout);
         const auto outDir = args.caseDir() / "constant/kinematics";
@@ -57,9 +59,11 @@ int main(int argc, char* argv[])
             {
                 args.caseDir() / args.get<std::string>("writeSyntheticC3d"),
                 args.getOrDefault<double>("noise", 0.0),
-                args.getOrDefault<std::string>("gaps", "")
+                args.getOrDefault<std::string>("gaps", ""),
+                args.caseDir() / "constant/landmarks"
             };
             aqua::writeSyntheticC3d(settings, request, std::cout);
+            std::cout << "\nEnd\n";
             return 0;
         }
 
