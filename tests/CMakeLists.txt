@@ -114,7 +114,7 @@ aqua_test_suite(kinematicsTests
   kinematics/writeC3d.cpp
   kinematics/writeTrc.cpp
 )
-add_dependencies(kinematicsTests processKinematics)
+add_dependencies(kinematicsTests processKinematics makeMannequin)
 
 # Whole applications killed, starved of disk and of memory, and run on bad input
 # (tests/badInput/catalogueApplications).
@@ -169,10 +169,11 @@ aqua_test_suite(jointLoadsTests
 )
 add_dependencies(jointLoadsTests processKinematics inverseDynamics jointWork)
 
-# The swimming tutorial end to end on its tiny case (Allrun -tiny)
+# The swimming tutorials end to end on their tiny cases (Allrun -tiny)
 set(AQUA_TEST_LIBS aquaJointLoads aquaMesh)
 aqua_test_suite(tutorialTests
   tutorials/scaption.cpp
+  tutorials/sculling.cpp
 )
 add_dependencies(tutorialTests makeMannequin scanToMesh computeSkinWeights processKinematics animateBoundary
                  pisoFoamLike inverseDynamics jointWork decomposeCase reconstructCase)

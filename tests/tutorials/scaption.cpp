@@ -14,6 +14,7 @@
 #include "jointLoads/armCase.hpp"
 #include "parallel/parallelRunHelpers.hpp"
 #include "polyMesh.hpp"
+#include "tinyTutorial.hpp"
 
 #include <gtest/gtest.h>
 
@@ -29,17 +30,10 @@ namespace fs = std::filesystem;
 
 TEST(scaptionTutorial, tinyCaseEndToEnd)
 {
-    // The tutorial and etc/ (bashrc, which its Allrun sources, and the segment tables) in a fresh tree; the build's
-    // executables first on PATH.
     TempDir dir;
-    const fs::path src = fs::path(AQUA_SOURCE_DIR);
-    const fs::path c = dir / "tutorials/swimming/scaption";
-    fs::create_directories(c.parent_path());
-    fs::copy(src / "etc", dir / "etc", fs::copy_options::recursive);   // bashrc, segmentParameters
-    fs::copy(src / "tutorials/swimming/scaption", c, fs::copy_options::recursive);    // Allrun cleans it first
-
-    const std::string path = std::string(AQUA_BIN_DIR) + ":" + (dir / "bin").string() + ":" + std::getenv("PATH");
-    const CommandResult r = run("cd " + c.string() + " && PATH='" + path + "' ./Allrun -tiny");
+    const TinyTutorialRun tiny = runTinyTutorial(dir.path(), "scaption");
+    const fs::path& c = tiny.caseDir;
+    const CommandResult& r = tiny.result;
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("Allrun: done"), std::string::npos) << r.output;
 
