@@ -38,8 +38,8 @@ int main(int argc, char* argv[])
         if (!args.parse(argc, argv)) return 0;
         args.printBanner(std::cout);
 
-        // An option's value inside the open range the Mannequin accepts (mannequin.cpp), else a command-line error.
-        // the option's value, inside (lo, hi), or [lo, hi] when `closed`
+        // An option's value inside the range the Mannequin accepts (mannequin.cpp): open (lo, hi), or [lo, hi] when
+        // `closed`; else a command-line error.
         auto option = [&](const char* name, double deflt, double lo, double hi, const char* unit, bool closed = false)
         {
             const double v = args.getOrDefault<double>(name, deflt);
