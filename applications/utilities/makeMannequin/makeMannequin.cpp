@@ -72,10 +72,9 @@ int main(int argc, char* argv[])
             throw aqua::FatalIOError("-triangles must be between 1000 and 5000000", {"command line", 0, 0}, "-triangles");
         }
         std::cout << "Mannequin: height " << p.height << " m, mass " << p.mass << " kg, " << sex << ", arm at "
-                  << p.elevation * 180 / M_PI << " deg elevation in the plane " << p.planeAngle * 180 / M_PI
-                  << " deg from sagittal, turned " << p.axialRotation * 180 / M_PI << " deg about the humerus, elbow flexed "
-                  << p.elbowFlexion * 180 / M_PI << " deg; about " << nTriangles
-                  << " triangles\n";
+                  << p.elevation / deg << " deg elevation in the plane " << p.planeAngle / deg
+                  << " deg from sagittal, turned " << p.axialRotation / deg << " deg about the humerus, elbow flexed "
+                  << p.elbowFlexion / deg << " deg; about " << nTriangles << " triangles\n";
 
         const aqua::Mannequin mannequin(p);
         const aqua::ImplicitSurface implicit
