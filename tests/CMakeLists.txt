@@ -169,14 +169,15 @@ aqua_test_suite(jointLoadsTests
 )
 add_dependencies(jointLoadsTests processKinematics inverseDynamics jointWork)
 
-# The swimming tutorials end to end on their tiny cases (Allrun -tiny)
+# The tutorials end to end on their tiny cases (Allrun -tiny): the swimming ones and the sphere
 set(AQUA_TEST_LIBS aquaJointLoads aquaMesh)
 aqua_test_suite(tutorialTests
   tutorials/scaption.cpp
   tutorials/sculling.cpp
+  tutorials/sphereGalilean.cpp
 )
 add_dependencies(tutorialTests makeMannequin scanToMesh computeSkinWeights processKinematics animateBoundary
-                 pisoFoamLike inverseDynamics jointWork decomposeCase reconstructCase)
+                 pisoFoamLike inverseDynamics jointWork decomposeCase reconstructCase checkPolyMesh)
 find_package(MPI REQUIRED COMPONENTS CXX)
 target_compile_definitions(tutorialTests PRIVATE AQUA_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 

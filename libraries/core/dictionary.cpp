@@ -236,10 +236,15 @@ public:
         return d;
     }
 
-    //- Element list: "N(...)", "(...)" or "N{value}".
+    //- Element list: "N(...)", "(...)" or "N{value}", each optionally after its type as
+    //  OpenFOAM writes it ("List<word> 1(wall)"); the elements themselves say whether the type fits.
     template<class Read>
     void list(Read readOne, const char* what)
     {
+        if (peek() && peek()->isWord() && peek()->text.rfind("List<", 0) == 0)
+        {
+            next(what);
+        }
         std::int64_t n = -1;
         if (peek() && peek()->isLabel())
         {

@@ -39,6 +39,7 @@ point           (1 2.5 -3e-1);
 names           3(a b c);
 values          (1 2 3 4);
 same            4{0.5};
+groups          List<word> 1(wall);     // as OpenFOAM writes a patch's inGroups
 )foam");
     EXPECT_EQ(d.get<std::string>("application"), "icoFoam");
     EXPECT_EQ(d.get<int>("startTime"), 0);
@@ -50,6 +51,8 @@ same            4{0.5};
     EXPECT_EQ(d.get<std::vector<std::string>>("names"), (std::vector<std::string>{"a", "b", "c"}));
     EXPECT_EQ(d.get<std::vector<double>>("values").size(), 4u);
     EXPECT_EQ(d.get<std::vector<double>>("same"), (std::vector<double>{0.5, 0.5, 0.5, 0.5}));
+    EXPECT_EQ(d.get<std::vector<std::string>>("groups"), (std::vector<std::string>{"wall"}));
+    EXPECT_THROW(d.get<std::vector<double>>("groups"), FatalIOError);
     EXPECT_EQ(d.lookupEntry("endTime").where().firstLine, 4);
 }
 

@@ -1,5 +1,6 @@
 #include "fuzzTarget.hpp"
 
+#include <cstdlib>
 #include <fstream>
 #include <unistd.h>
 
@@ -10,7 +11,11 @@ const std::filesystem::path& scratchDir()
 {
     static const std::filesystem::path dir = []
     {
-        const std::filesystem::path base = std::filesystem::is_directory("/dev/shm") ? "/dev/shm" : "/tmp";
+        // tests/fuzz/run names a folder of its own (removed when it ends, even on Ctrl-C,
+        // which libFuzzer ends with _Exit: no destructor of ours runs)
+        const char* run = std::getenv("AQUA_FUZZ_SCRATCH");
+        const std::filesystem::path base = run && *run ? std::filesystem::path(run)
+                                         : std::filesystem::is_directory("/dev/shm") ? "/dev/shm" : "/tmp";
         std::filesystem::path d = base / ("aquaFuzz-" + std::to_string(::getpid()));
         std::filesystem::create_directories(d);
         return d;

@@ -21,7 +21,8 @@
 namespace aqua::fuzz
 {
 
-//- A scratch folder of this process (in /dev/shm when it exists), made on first use.
+//- A scratch folder of this process, made on first use: aquaFuzz-PID in $AQUA_FUZZ_SCRATCH if
+//  set (tests/fuzz/run), else in /dev/shm when it exists, else in /tmp.
 const std::filesystem::path& scratchDir();
 
 //- Write the bytes to scratchDir()/name and return the path (readers take files).

@@ -31,7 +31,7 @@ namespace fs = std::filesystem;
 TEST(scaptionTutorial, tinyCaseEndToEnd)
 {
     TempDir dir;
-    const TinyTutorialRun tiny = runTinyTutorial(dir.path(), "scaption");
+    const TinyTutorialRun tiny = runTinyTutorial(dir.path(), "swimming/scaption");
     const fs::path& c = tiny.caseDir;
     const CommandResult& r = tiny.result;
     ASSERT_EQ(r.exitCode, 0) << r.output;

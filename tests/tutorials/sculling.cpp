@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 TEST(scullingTutorial, tinyCaseEndToEnd)
 {
     TempDir dir;
-    const TinyTutorialRun tiny = runTinyTutorial(dir.path(), "sculling");
+    const TinyTutorialRun tiny = runTinyTutorial(dir.path(), "swimming/sculling");
     const fs::path& c = tiny.caseDir;
     const CommandResult& r = tiny.result;
     ASSERT_EQ(r.exitCode, 0) << r.output;

@@ -1,10 +1,11 @@
 # Drag coefficient of the fixed and the moving sphere against time, and their difference
-# (gnuplot plot.gp after ./Allrun; Allrun passes run= and out= for the -coarse variant).
+# (gnuplot plot.gp after ./Allrun; Allrun passes run=, out= and mesh= of its variant).
 if (!exists("run")) run = "run"
 if (!exists("out")) out = "cD.png"
+if (!exists("mesh")) mesh = run
 set terminal pngcairo size 1000,700 font ",11"
 set output out
-set multiplot layout 2,1 title "Sphere, Re 100: fixed in a uniform stream / moving through still fluid with its mesh (".run.")"
+set multiplot layout 2,1 title "Sphere, Re 100: fixed in a uniform stream / moving through still fluid with its mesh (".mesh.")"
 set lmargin 12
 set grid
 set key top right
