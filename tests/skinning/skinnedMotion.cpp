@@ -1,8 +1,9 @@
 // SkinnedMotion: the files round trip, frames are reproduced exactly, both interpolations
 // between frames (screw, cubicScrew) are exact for a constant-rate rotation, the cubic's
 // velocity is continuous at the frames and its error third order in the frame interval, and
-// the chain composition of animateBoundary's transforms equals the analytic pose. A subset of the points (a processor mesh's) is placed exactly where
-// the whole motion places them; a label or a rest point that does not match is an error.
+// the chain composition of animateBoundary's transforms equals the analytic pose. A subset of
+// the points (a processor mesh's) is placed exactly where the whole motion places them; a
+// label or a rest point that does not match is an error.
 #include "animateBoundary.hpp"
 #include "skinnedMotion.hpp"
 #include "testHelpers.hpp"
